@@ -45,6 +45,12 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 pkg_check_modules(NCURSES REQUIRED IMPORTED_TARGET ncurses)
 find_library(MATH_LIBRARY m REQUIRED)
 
+# shipsim_math: the header-only scalar and 3-vector helpers (include/shipsim/scalar_math.h,
+# vector3.h) for the targets that do not link the core (no DDS, libm only).
+add_library(shipsim_math INTERFACE)
+target_include_directories(shipsim_math INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(shipsim_math INTERFACE ${MATH_LIBRARY})
+
 # Where programs look for config/ when not told otherwise.
 set(SHIPSIM_SOURCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config")
 

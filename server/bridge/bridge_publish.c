@@ -11,6 +11,7 @@
 #include "shipsim/authority.h"
 #include "shipsim/faults.h"
 #include "shipsim/geodesy.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/steering.h"
 
 #define PI 3.14159265358979323846
@@ -20,12 +21,6 @@
 static char *mutable_text(const char *s)
 {
   return (char *)(s != NULL ? s : "");
-}
-
-static double wrap_2pi(double a)
-{
-  a = fmod(a, 2.0 * PI);
-  return a < 0.0 ? a + 2.0 * PI : a;
 }
 
 static shipsim_PropulsorKind kind_of(shipsim_propulsor_kind k)
@@ -153,7 +148,7 @@ void shipsim_bridge_publish_state(shipsim_bridge *b)
     /* Total = low-frequency + wave-frequency motion (shipsim/seakeeping.h); wave_motion is
      * the part added, in the pose's own terms so that pose = LF pose + wave_motion. */
     const double *eta = motion.eta;
-    s.pose = (shipsim_Pose){eta[0], eta[1], eta[2], eta[3], eta[4], wrap_2pi(eta[5])};
+    s.pose = (shipsim_Pose){eta[0], eta[1], eta[2], eta[3], eta[4], shipsim_wrap_2pi(eta[5])};
     s.wave_motion = (shipsim_Pose){eta[0] - st.eta[0], eta[1] - st.eta[1], eta[2] - st.eta[2],
                                    motion.wave.eta[3], motion.wave.eta[4], motion.wave.eta[5]};
     shipsim_geodesy_from_ned(lat0, lon0, eta[0], eta[1], &s.latitude, &s.longitude);
@@ -165,7 +160,7 @@ void shipsim_bridge_publish_state(shipsim_bridge *b)
     const double c = cos(st.eta[5]), sn = sin(st.eta[5]);
     const double vn = c * st.nu[0] - sn * st.nu[1], ve = sn * st.nu[0] + c * st.nu[1];
     s.speed_over_ground = hypot(vn, ve);
-    s.course_over_ground = wrap_2pi(atan2(ve, vn));
+    s.course_over_ground = shipsim_wrap_2pi(atan2(ve, vn));
     s.speed_through_water = hypot(st.nu_r[0], st.nu_r[1]);
     s.rudders._buffer = rudders;
     s.rudders._length = s.rudders._maximum = st.actuators.rudder_count;

@@ -33,33 +33,11 @@
 #include <math.h>
 #include <string.h>
 
+#include "shipsim/scalar_math.h"
+
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 #define PITCH_RANGE_TIME_S 20.0
-
-static double clamp(double x, double lo, double hi)
-{
-  return x < lo ? lo : (x > hi ? hi : x);
-}
-
-static double approach(double actual, double order, double max_change)
-{
-  double d = order - actual;
-  if (d > max_change)
-    return actual + max_change;
-  if (d < -max_change)
-    return actual - max_change;
-  return order;
-}
-
-/* Wrap to (-pi, pi]. */
-static double wrap_pi(double a)
-{
-  a = fmod(a + PI, 2.0 * PI);
-  if (a <= 0.0)
-    a += 2.0 * PI;
-  return a - PI;
-}
 
 /* The rpm target within the engine's torque limit (see the top of the file). */
 static double torque_limited(const shipsim_propulsor_config *p, const shipsim_propulsor_state *s,
@@ -100,36 +78,39 @@ void shipsim_actuators_step(const shipsim_vessel_config *config, shipsim_actuato
     if (s->failed)
       continue;
     double limit = r->max_angle_deg * DEG;
-    s->order = clamp(s->order, -limit, limit);
-    s->angle = clamp(approach(s->angle, s->order, r->max_rate_deg_s * DEG * dt), -limit, limit);
+    s->order = shipsim_clamp(s->order, -limit, limit);
+    const double step = r->max_rate_deg_s * DEG * dt;
+    s->angle = shipsim_clamp(shipsim_approach(s->angle, s->order, step), -limit, limit);
   }
   for (unsigned i = 0; i < state->propulsor_count; i++) {
     const shipsim_propulsor_config *p = &config->propulsors[i];
     shipsim_propulsor_state *s = &state->propulsors[i];
     if (s->failed)
       continue;
-    s->rpm_order = clamp(s->rpm_order, p->min_rpm, p->max_rpm);
+    s->rpm_order = shipsim_clamp(s->rpm_order, p->min_rpm, p->max_rpm);
     double target = s->rpm_order;
     if (p->shaft_time_constant > 0.0)
       target = s->rpm_order + (s->rpm - s->rpm_order) * exp(-dt / p->shaft_time_constant);
     if (p->max_power > 0.0)
       target = torque_limited(p, s, target);
-    s->rpm = approach(s->rpm, target, p->max_rpm_rate * dt);
+    s->rpm = shipsim_approach(s->rpm, target, p->max_rpm_rate * dt);
     if (p->controllable_pitch) {
       double range = p->max_pitch_ratio - p->min_pitch_ratio;
-      s->pitch_ratio_order = clamp(s->pitch_ratio_order, p->min_pitch_ratio, p->max_pitch_ratio);
-      s->pitch_ratio = approach(s->pitch_ratio, s->pitch_ratio_order,
+      s->pitch_ratio_order =
+          shipsim_clamp(s->pitch_ratio_order, p->min_pitch_ratio, p->max_pitch_ratio);
+      s->pitch_ratio = shipsim_approach(s->pitch_ratio, s->pitch_ratio_order,
                                 range / PITCH_RANGE_TIME_S * dt);
     }
     if (p->kind == SHIPSIM_PROPULSOR_AZIMUTH || p->kind == SHIPSIM_PROPULSOR_POD) {
       double max_step = p->max_azimuth_rate_deg_s * DEG * dt;
       if (full_circle(p)) {
-        double diff = wrap_pi(s->azimuth_order - s->azimuth);
-        s->azimuth = wrap_pi(s->azimuth + clamp(diff, -max_step, max_step));
+        double diff = shipsim_wrap_pi(s->azimuth_order - s->azimuth);
+        s->azimuth = shipsim_wrap_pi(s->azimuth + shipsim_clamp(diff, -max_step, max_step));
       } else {
         double lo = p->min_azimuth_deg * DEG, hi = p->max_azimuth_deg * DEG;
-        s->azimuth_order = clamp(s->azimuth_order, lo, hi);
-        s->azimuth = clamp(approach(s->azimuth, s->azimuth_order, max_step), lo, hi);
+        s->azimuth_order = shipsim_clamp(s->azimuth_order, lo, hi);
+        s->azimuth =
+            shipsim_clamp(shipsim_approach(s->azimuth, s->azimuth_order, max_step), lo, hi);
       }
     }
   }

@@ -30,6 +30,8 @@
 
 #include <math.h>
 
+#include "shipsim/scalar_math.h"
+
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 #define GRAVITY 9.81
@@ -38,25 +40,6 @@
 #define MIN_SPEED 1.0         /* m/s: below it the gains are those of 1 m/s */
 #define ROT_MARGIN 0.85       /* the planner turns at most at this fraction of the limit */
 #define DEFAULT_ROT_FACTOR 0.04
-
-static double clamp(double x, double lo, double hi)
-{
-  return x < lo ? lo : (x > hi ? hi : x);
-}
-
-static double wrap_pi(double a)
-{
-  a = fmod(a + PI, 2.0 * PI);
-  if (a <= 0.0)
-    a += 2.0 * PI;
-  return a - PI;
-}
-
-static double wrap_2pi(double a)
-{
-  a = fmod(a, 2.0 * PI);
-  return a < 0.0 ? a + 2.0 * PI : a;
-}
 
 static double max_rudder_angle(const shipsim_vessel_config *c)
 {
@@ -113,7 +96,7 @@ shipsim_autopilot_settings shipsim_autopilot_resolve(const shipsim_vessel_config
   shipsim_autopilot_settings s = *o;
   double rot, rudder;
   shipsim_autopilot_defaults(config, &rot, &rudder);
-  s.heading = wrap_2pi(o->heading);
+  s.heading = shipsim_wrap_2pi(o->heading);
   if (!(s.rot_limit > 0.0))
     s.rot_limit = rot;
   if (!(s.rudder_limit > 0.0))
@@ -140,12 +123,12 @@ void shipsim_autopilot_engage(shipsim_autopilot *ap, const shipsim_vessel_config
   double k, t;
   nomoto(config, in->speed, &k, &t);
   const double limit = resolved->rudder_limit;
-  ap->planned_rate = clamp(in->rate_of_turn, -resolved->rot_limit, resolved->rot_limit);
+  ap->planned_rate = shipsim_clamp(in->rate_of_turn, -resolved->rot_limit, resolved->rot_limit);
   /* First output = feedforward at the present rate + feedback + integral = the order in
    * force: no jump on the rudder. */
   const double feedback = 2.0 / k * (ap->planned_rate - in->rate_of_turn);
-  ap->output = clamp(in->rudder_order, -limit, limit);
-  ap->integral = clamp(ap->output - ap->planned_rate / k - feedback, -limit, limit);
+  ap->output = shipsim_clamp(in->rudder_order, -limit, limit);
+  ap->integral = shipsim_clamp(ap->output - ap->planned_rate / k - feedback, -limit, limit);
   ap->engaged = true;
 }
 
@@ -165,11 +148,12 @@ double shipsim_autopilot_step(shipsim_autopilot *ap, const shipsim_vessel_config
   const double acceleration = s->rot_limit / (2.0 * t);
 
   /* planner */
-  const double error = wrap_pi(s->heading - in->heading);
+  const double error = shipsim_wrap_pi(s->heading - in->heading);
   double target = fmin(ROT_MARGIN * s->rot_limit, sqrt(2.0 * acceleration * fabs(error)));
   target = fmin(target, fabs(error) / t);
   target = copysign(target, error);
-  ap->planned_rate += clamp(target - ap->planned_rate, -acceleration * dt, acceleration * dt);
+  ap->planned_rate +=
+      shipsim_clamp(target - ap->planned_rate, -acceleration * dt, acceleration * dt);
 
   /* rate-of-turn loop */
   const double kp = 2.0 / k, ki = kp / t;
@@ -180,9 +164,9 @@ double shipsim_autopilot_step(shipsim_autopilot *ap, const shipsim_vessel_config
   const bool pushing_past_limit = (delta > limit && rate_error > 0.0) ||
                                   (delta < -limit && rate_error < 0.0);
   if (!pushing_past_limit) {
-    ap->integral = clamp(ap->integral + ki * rate_error * dt, -limit, limit);
+    ap->integral = shipsim_clamp(ap->integral + ki * rate_error * dt, -limit, limit);
     delta = feedforward + kp * rate_error + ap->integral;
   }
-  ap->output = clamp(delta, -limit, limit);
+  ap->output = shipsim_clamp(delta, -limit, limit);
   return ap->output;
 }

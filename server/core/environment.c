@@ -17,6 +17,7 @@
 
 #include "environment_internal.h"
 #include "shipsim/random.h"
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -196,9 +197,7 @@ void shipsim_environment_sample_at(const shipsim_environment *e, double t,
     speed = fmax(0.0, speed + sigma_speed * shipsim__current_variation_at(&e->current, 0, t));
   if (sigma_direction > 0.0 && speed > 0.0)
     direction += sigma_direction * shipsim__current_variation_at(&e->current, 1, t);
-  direction = fmod(direction, 2.0 * PI);
-  if (direction < 0.0)
-    direction += 2.0 * PI;
+  direction = shipsim_wrap_2pi(direction);
   out->current_speed = speed;
   out->current_direction = direction;
   out->current_north = speed * cos(direction);

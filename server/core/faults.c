@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "session_internal.h"
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -42,17 +43,6 @@ bool shipsim_fault_kind_is_actuator(shipsim_fault_kind kind)
 static bool on_rudder(shipsim_fault_kind kind)
 {
   return kind == SHIPSIM_FAULT_RUDDER_JAM || kind == SHIPSIM_FAULT_STEERING_PUMP;
-}
-
-static double approach(double actual, double order, double max_change)
-{
-  double d = order - actual;
-  return d > max_change ? actual + max_change : (d < -max_change ? actual - max_change : order);
-}
-
-static double clamp(double x, double lo, double hi)
-{
-  return x < lo ? lo : (x > hi ? hi : x);
 }
 
 /* Index of the fault of kind on target of vessel_id, or -1. */
@@ -264,7 +254,7 @@ void shipsim__faults_tick(shipsim_session *s, unsigned vessel, double dt)
     } else if (pump[r] > 0.0) {
       const double limit = c->rudders[r].max_angle_deg * DEG;
       rs->failed = true;
-      rs->angle = approach(rs->angle, clamp(rs->order, -limit, limit),
+      rs->angle = shipsim_approach(rs->angle, shipsim_clamp(rs->order, -limit, limit),
                            pump[r] * c->rudders[r].max_rate_deg_s * DEG * dt);
     }
   }
@@ -275,7 +265,7 @@ void shipsim__faults_tick(shipsim_session *s, unsigned vessel, double dt)
       ps->rpm = 0.0;
     } else if (tripped[p]) {
       ps->failed = true;
-      ps->rpm = approach(ps->rpm, 0.0, c->propulsors[p].max_rpm_rate * dt);
+      ps->rpm = shipsim_approach(ps->rpm, 0.0, c->propulsors[p].max_rpm_rate * dt);
     }
   }
   shipsim_vessel_set_state(v, st.time, NULL, NULL, &st.actuators);

@@ -30,9 +30,9 @@
 #include <math.h>
 #include <string.h>
 
-#include "linalg.h"
 #include "shipsim/propulsion.h"
 #include "shipsim/rigid_body.h"
+#include "shipsim/vector3.h"
 
 #define SPEED_FLOOR_FROUDE 0.005
 
@@ -127,7 +127,7 @@ void shipsim__mass_to_origin(const double r[3], const double mass_g[36], double 
 void shipsim__force_to_origin(const double r[3], const double force_g[6], double force[6])
 {
   double moment[3];
-  shipsim__cross(r, force_g, moment);
+  shipsim_cross3(r, force_g, moment);
   for (int i = 0; i < 3; i++) {
     force[i] = force_g[i];
     force[3 + i] = force_g[3 + i] + moment[i];
@@ -137,7 +137,7 @@ void shipsim__force_to_origin(const double r[3], const double force_g[6], double
 void shipsim__velocity_at_point(const double r[3], const double nu[6], double nu_g[6])
 {
   double w[3];
-  shipsim__cross(nu + 3, r, w);
+  shipsim_cross3(nu + 3, r, w);
   for (int i = 0; i < 3; i++) {
     nu_g[i] = nu[i] + w[i];
     nu_g[3 + i] = nu[3 + i];

@@ -38,7 +38,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "linalg.h"
+#include "shipsim/vector3.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -72,7 +72,7 @@ void shipsim_propulsor_axis(const shipsim_propulsor_config *config, double azimu
 static void velocity_at(const double nu_r[6], const double r[3], double out[3])
 {
   double w[3];
-  shipsim__cross(nu_r + 3, r, w);
+  shipsim_cross3(nu_r + 3, r, w);
   out[0] = nu_r[0] + w[0];
   out[1] = nu_r[1] + w[1];
   out[2] = nu_r[2] + w[2];
@@ -81,7 +81,7 @@ static void velocity_at(const double nu_r[6], const double r[3], double out[3])
 static void apply_force_at(const double r[3], const double f[3], double force[6])
 {
   double m[3];
-  shipsim__cross(r, f, m);
+  shipsim_cross3(r, f, m);
   force[0] = f[0];
   force[1] = f[1];
   force[2] = f[2];

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "linalg.h"
+#include "shipsim/vector3.h"
 
 /* I_g = m diag(r44^2, r55^2, r66^2) about the CG; parallel axes to CO:
  * I_o = I_g - m S(r_g)^2 (Fossen 2021, eq. 3.37). Row-major 3x3. */
@@ -57,16 +58,16 @@ void shipsim_rigid_body_coriolis(const shipsim_particulars *p, const double nu[6
   double inertia[9], a[3], b[3], c[3];
   inertia_about_origin(p, inertia);
 
-  shipsim__cross(nu2, nu1, a);
-  shipsim__cross(p->cg, nu2, b);
-  shipsim__cross(nu2, b, c);
+  shipsim_cross3(nu2, nu1, a);
+  shipsim_cross3(p->cg, nu2, b);
+  shipsim_cross3(nu2, b, c);
   for (int i = 0; i < 3; i++)
     out[i] = m * a[i] - m * c[i];
 
-  shipsim__cross(p->cg, a, b);
+  shipsim_cross3(p->cg, a, b);
   double iw[3];
-  shipsim__mat3_vec(inertia, nu2, iw);
-  shipsim__cross(iw, nu2, c);
+  shipsim_mat3_vec(inertia, nu2, iw);
+  shipsim_cross3(iw, nu2, c);
   for (int i = 0; i < 3; i++)
     out[3 + i] = m * b[i] - c[i];
 }
@@ -79,12 +80,12 @@ void shipsim_added_mass_coriolis(const double added_mass[36], const double nu_r[
   double a[6];
   shipsim__mat6_vec(added_mass, nu_r, a);
   double t1[3], t2[3];
-  shipsim__cross(nu_r + 3, a, t1);
+  shipsim_cross3(nu_r + 3, a, t1);
   out[0] = t1[0];
   out[1] = t1[1];
   out[2] = t1[2];
-  shipsim__cross(nu_r, a, t1);
-  shipsim__cross(nu_r + 3, a + 3, t2);
+  shipsim_cross3(nu_r, a, t1);
+  shipsim_cross3(nu_r + 3, a + 3, t2);
   for (int i = 0; i < 3; i++)
     out[3 + i] = t1[i] + t2[i];
 }

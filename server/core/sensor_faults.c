@@ -22,6 +22,7 @@
 
 #include "sensors_internal.h"
 #include "shipsim/geodesy.h"
+#include "shipsim/scalar_math.h"
 
 #define JUMP_HDOP 4.0
 #define DROPOUT_HDOP 99.9
@@ -70,7 +71,7 @@ static void offset(sensor_state *st, const shipsim_sensor_truth *truth,
     break;
   }
   case SHIPSIM_SENSOR_GYRO:
-    s->value.gyro.heading = shipsim__sensor_wrap_2pi(s->value.gyro.heading + amount);
+    s->value.gyro.heading = shipsim_wrap_2pi(s->value.gyro.heading + amount);
     break;
   case SHIPSIM_SENSOR_MRU:
     s->value.mru.roll += amount;
@@ -79,8 +80,8 @@ static void offset(sensor_state *st, const shipsim_sensor_truth *truth,
   case SHIPSIM_SENSOR_WIND:
   case SHIPSIM_SENSOR_KIND_COUNT:
     s->value.wind.apparent_direction =
-        shipsim__sensor_wrap_2pi(s->value.wind.apparent_direction + amount);
-    s->value.wind.true_direction = shipsim__sensor_wrap_2pi(s->value.wind.true_direction + amount);
+        shipsim_wrap_2pi(s->value.wind.apparent_direction + amount);
+    s->value.wind.true_direction = shipsim_wrap_2pi(s->value.wind.true_direction + amount);
     break;
   }
 }

@@ -28,60 +28,26 @@
 #include <math.h>
 #include <string.h>
 
-#include "linalg.h"
 #include "sensors_internal.h"
 #include "shipsim/geodesy.h"
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
+#include "shipsim/vector3.h"
 
 #define PI 3.14159265358979323846
 #define GNSS_SATELLITES 12u
 #define GNSS_HDOP 0.8
 #define GNSS_DIFFERENTIAL_AGE_S 2.0
 
-double shipsim__sensor_wrap_2pi(double a)
-{
-  a = fmod(a, 2.0 * PI);
-  return a < 0.0 ? a + 2.0 * PI : a;
-}
-
-static void rotation(const double eta[6], double R[9])
-{
-  const double cphi = cos(eta[3]), sphi = sin(eta[3]);
-  const double cth = cos(eta[4]), sth = sin(eta[4]);
-  const double cpsi = cos(eta[5]), spsi = sin(eta[5]);
-  R[0] = cpsi * cth;
-  R[1] = -spsi * cphi + cpsi * sth * sphi;
-  R[2] = spsi * sphi + cpsi * cphi * sth;
-  R[3] = spsi * cth;
-  R[4] = cpsi * cphi + sphi * sth * spsi;
-  R[5] = -cpsi * sphi + sth * spsi * cphi;
-  R[6] = -sth;
-  R[7] = cth * sphi;
-  R[8] = cth * cphi;
-}
-
-static void mat_vec(const double R[9], const double x[3], double out[3])
-{
-  for (int i = 0; i < 3; i++)
-    out[i] = R[3 * i] * x[0] + R[3 * i + 1] * x[1] + R[3 * i + 2] * x[2];
-}
-
-static void mat_t_vec(const double R[9], const double x[3], double out[3])
-{
-  for (int i = 0; i < 3; i++)
-    out[i] = R[i] * x[0] + R[3 + i] * x[1] + R[6 + i] * x[2];
-}
-
-
 /* Velocity of point r over ground, NED. */
 static void point_velocity(const double R[9], const double nu[6], const double r[3],
                            double out[3])
 {
   double w[3], body[3];
-  shipsim__cross(nu + 3, r, w);
+  shipsim_cross3(nu + 3, r, w);
   for (int i = 0; i < 3; i++)
     body[i] = nu[i] + w[i];
-  mat_vec(R, body, out);
+  shipsim_mat3_vec(R, body, out);
 }
 
 static double gauss(sensor_state *s)
@@ -113,7 +79,7 @@ static void measure_gnss(sensor_state *s, const shipsim_sensor_truth *t, const d
 {
   const shipsim_sensor_config *c = s->config;
   double offset[3], v[3];
-  mat_vec(R, c->position, offset);
+  shipsim_mat3_vec(R, c->position, offset);
   point_velocity(R, t->nu, c->position, v);
   update_bias(s, t->time_ns, 2);
   g->north = t->eta[0] + offset[0] + s->bias[0] + c->noise * gauss(s);
@@ -122,7 +88,7 @@ static void measure_gnss(sensor_state *s, const shipsim_sensor_truth *t, const d
                            &g->latitude, &g->longitude);
   double sog = hypot(v[0], v[1]) + c->rate_noise * gauss(s);
   g->speed_over_ground = sog < 0.0 ? -sog : sog;
-  g->course_over_ground = shipsim__sensor_wrap_2pi(atan2(v[1], v[0]));
+  g->course_over_ground = shipsim_wrap_2pi(atan2(v[1], v[0]));
   g->hdop = GNSS_HDOP;
   g->satellites = GNSS_SATELLITES;
   *quality = c->nominal_quality;
@@ -138,7 +104,7 @@ static void measure_gyro(sensor_state *s, const shipsim_sensor_truth *t,
   const shipsim_sensor_config *c = s->config;
   const double *eta = t->eta, *nu = t->nu;
   update_bias(s, t->time_ns, 1);
-  g->heading = shipsim__sensor_wrap_2pi(eta[5] + s->bias[0] + c->noise * gauss(s));
+  g->heading = shipsim_wrap_2pi(eta[5] + s->bias[0] + c->noise * gauss(s));
   g->rate_of_turn = (sin(eta[3]) * nu[4] + cos(eta[3]) * nu[5]) / cos(eta[4]) +
                     c->rate_noise * gauss(s);
 }
@@ -149,7 +115,7 @@ static void measure_mru(sensor_state *s, const shipsim_sensor_truth *t, const do
   const shipsim_sensor_config *c = s->config;
   const double *r = c->position, *nu = t->nu, *nu_dot = t->nu_dot;
   double offset[3], v[3];
-  mat_vec(R, r, offset);
+  shipsim_mat3_vec(R, r, offset);
   point_velocity(R, nu, r, v);
   m->roll = t->eta[3] + c->noise * gauss(s);
   m->pitch = t->eta[4] + c->noise * gauss(s);
@@ -159,11 +125,11 @@ static void measure_mru(sensor_state *s, const shipsim_sensor_truth *t, const do
   m->heave_rate = v[2];
   double a1[3], a2[3], a3[3], wr[3], gravity_body[3];
   const double gravity[3] = {0.0, 0.0, SHIPSIM_GRAVITY};
-  shipsim__cross(nu + 3, nu, a1);
-  shipsim__cross(nu_dot + 3, r, a2);
-  shipsim__cross(nu + 3, r, wr);
-  shipsim__cross(nu + 3, wr, a3);
-  mat_t_vec(R, gravity, gravity_body);
+  shipsim_cross3(nu + 3, nu, a1);
+  shipsim_cross3(nu_dot + 3, r, a2);
+  shipsim_cross3(nu + 3, r, wr);
+  shipsim_cross3(nu + 3, wr, a3);
+  shipsim_mat3_transposed_vec(R, gravity, gravity_body);
   for (int i = 0; i < 3; i++)
     m->acceleration[i] = nu_dot[i] + a1[i] + a2[i] + a3[i] - gravity_body[i];
 }
@@ -183,19 +149,19 @@ static void measure_wind(sensor_state *s, const shipsim_sensor_truth *t, const d
   const double psi = t->eta[5];
   const double from_ned = atan2(-a_e, -a_n) + c->rate_noise * gauss(s);
   w->apparent_speed = speed;
-  w->apparent_direction = shipsim__sensor_wrap_2pi(from_ned - psi);
+  w->apparent_direction = shipsim_wrap_2pi(from_ned - psi);
   /* back to the true wind from the noisy apparent reading and the sensor's motion */
   const double an = -speed * cos(from_ned), ae = -speed * sin(from_ned);
   const double tn = an + v[0], te = ae + v[1];
   w->true_speed = hypot(tn, te);
-  w->true_direction = shipsim__sensor_wrap_2pi(atan2(-te, -tn));
+  w->true_direction = shipsim_wrap_2pi(atan2(-te, -tn));
 }
 
 void shipsim__sensor_measure(sensor_state *s, const shipsim_sensor_truth *truth,
                              shipsim_sensor_sample *out)
 {
   double R[9];
-  rotation(truth->eta, R);
+  shipsim_rotation_zyx(truth->eta[3], truth->eta[4], truth->eta[5], R);
   memset(out, 0, sizeof *out);
   out->kind = s->kind;
   out->index = s->index;

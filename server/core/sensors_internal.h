@@ -39,7 +39,4 @@ void shipsim__sensor_measure(sensor_state *s, const shipsim_sensor_truth *truth,
 void shipsim__sensor_apply_fault(sensor_state *s, const shipsim_sensor_truth *truth,
                                  shipsim_sensor_sample *sample);
 
-/* Wrap to [0, 2 pi). */
-double shipsim__sensor_wrap_2pi(double a);
-
 #endif

@@ -24,6 +24,7 @@
 
 #include "session_internal.h"
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -33,9 +34,7 @@ static void set_initial_state(shipsim_session *s, unsigned i)
   const shipsim_scenario_vessel *sv = &s->scenario->vessels[i];
   const shipsim_initial_state *init = &sv->initial;
   shipsim_vessel *v = s->vessels[i];
-  double heading = fmod(init->heading_deg * DEG, 2.0 * PI);
-  if (heading < 0.0)
-    heading += 2.0 * PI;
+  const double heading = shipsim_wrap_2pi(init->heading_deg * DEG);
   const double eta[6] = {init->north, init->east, 0.0, 0.0, 0.0, heading};
   /* initial.speed is through the water: over ground the current comes on top. */
   shipsim_environment_sample env;

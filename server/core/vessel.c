@@ -34,6 +34,7 @@
 #include "roll_model.h"
 #include "shipsim/force_model.h"
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define STATE_SIZE 12
@@ -345,9 +346,7 @@ int shipsim_vessel_step_sampled(shipsim_vessel *vessel, double dt,
   }
   memcpy(v->y, y, sizeof v->y);
   /* Keep yaw in [0, 2 pi) so long runs do not lose precision. */
-  v->y[5] = fmod(v->y[5], 2.0 * PI);
-  if (v->y[5] < 0.0)
-    v->y[5] += 2.0 * PI;
+  v->y[5] = shipsim_wrap_2pi(v->y[5]);
   v->time = t_end;
   refresh_outputs(v);
   return SHIPSIM_OK;

@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "shipsim/random.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/waves.h"
 
 #define PI 3.14159265358979323846
@@ -166,19 +167,12 @@ static double spread_table_inverse(const spread_table *t, double q)
   return t->theta[lo] + f * (t->theta[hi] - t->theta[lo]);
 }
 
-/* An angle in [0, 2 pi). */
-static double wrap(double a)
-{
-  a = fmod(a, 2.0 * PI);
-  return a < 0.0 ? a + 2.0 * PI : a;
-}
-
 /* Realise one system into out[0 .. sea->components - 1]. */
 static int realise(const shipsim_sea_system_config *sea, double depth, shipsim_wave_component *out)
 {
   shipsim_random random;
   shipsim_random_seed(&random, sea->seed);
-  const double towards = wrap(sea->direction_deg * DEG + PI);
+  const double towards = shipsim_wrap_2pi(sea->direction_deg * DEG + PI);
   const unsigned n = sea->components;
 
   if (sea->spectrum == SHIPSIM_SPECTRUM_REGULAR) {
@@ -233,7 +227,7 @@ static int realise(const shipsim_sea_system_config *sea, double depth, shipsim_w
     }
     for (unsigned i = 0; i < n; i++) {
       const double q = (order[i] + shipsim_random_uniform(&random)) / n;
-      out[i].direction = wrap(towards + spread_table_inverse(table, q));
+      out[i].direction = shipsim_wrap_2pi(towards + spread_table_inverse(table, q));
     }
     free(order);
     free(table);

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "shipsim/session.h"
+#include "shipsim/vector3.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -30,22 +31,15 @@ const char *const shipsim_seakeeping_record_names[SHIPSIM_RECORD_COUNT] = {
   "cross_track_m",
 };
 
-static void cross(const double a[3], const double b[3], double out[3])
-{
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 /* Kinematic acceleration of the body point r (body axes). */
 static void point_acceleration(const double nu[6], const double nu_dot[6], const double r[3],
                                double a[3])
 {
   double wxv[3], axr[3], wxr[3], wxwxr[3];
-  cross(nu + 3, nu, wxv);
-  cross(nu_dot + 3, r, axr);
-  cross(nu + 3, r, wxr);
-  cross(nu + 3, wxr, wxwxr);
+  shipsim_cross3(nu + 3, nu, wxv);
+  shipsim_cross3(nu_dot + 3, r, axr);
+  shipsim_cross3(nu + 3, r, wxr);
+  shipsim_cross3(nu + 3, wxr, wxwxr);
   for (int i = 0; i < 3; i++)
     a[i] = nu_dot[i] + wxv[i] + axr[i] + wxwxr[i];
 }
