@@ -47,12 +47,13 @@
  * programming method that takes the quadratic cost, the linear equalities and the disc
  * inequalities as they are. A problem has at most 2 n variables (n thrusters).
  */
-#include "dp_internal.h"
 #include "shipsim/dp_allocation.h"
 
 #include <math.h>
 #include <nlopt.h>
 #include <string.h>
+
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define MAX_VARS (2 * SHIPSIM_DP_MAX_THRUSTERS)
@@ -398,7 +399,7 @@ static double turn(const shipsim_dp_model *m, unsigned i, double now, double wan
     return now + (d > step ? step : (d < -step ? -step : d));
   }
   wanted = out_of_zone(m, i, wanted);
-  double d = shipsim__dp_wrap_pi(wanted - now);
+  double d = shipsim_wrap_pi(wanted - now);
   if (path_blocked(m, i, now, d)) {
     double other = d > 0.0 ? d - 2.0 * PI : d + 2.0 * PI;
     if (path_blocked(m, i, now, other))
@@ -406,7 +407,7 @@ static double turn(const shipsim_dp_model *m, unsigned i, double now, double wan
     d = other;
   }
   d = d > step ? step : (d < -step ? -step : d);
-  return shipsim__dp_wrap_pi(now + d);
+  return shipsim_wrap_pi(now + d);
 }
 
 void shipsim_dp_capacity(const shipsim_dp_model *m, double capacity[3])

@@ -30,6 +30,8 @@
 #include <string.h>
 
 #include "dp_internal.h"
+#include "shipsim/scalar_math.h"
+#include "shipsim/vector3.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -92,14 +94,11 @@ static void origin_from_antenna(const shipsim_dp_console *c, double north, doubl
                                                                     : c->observer.eta[2];
   const bool mru = c->time - c->mru_time < c->settings.gyro_hold;
   const double phi = mru ? c->roll : 0.0, theta = mru ? c->pitch : 0.0;
-  const double cphi = cos(phi), sphi = sin(phi), cth = cos(theta), sth = sin(theta);
-  const double cpsi = cos(psi), spsi = sin(psi);
-  const double dn = cpsi * cth * r[0] + (-spsi * cphi + cpsi * sth * sphi) * r[1] +
-                    (spsi * sphi + cpsi * cphi * sth) * r[2];
-  const double de = spsi * cth * r[0] + (cpsi * cphi + sphi * sth * spsi) * r[1] +
-                    (-cpsi * sphi + sth * spsi * cphi) * r[2];
-  out[0] = north - dn;
-  out[1] = east - de;
+  double rotation[9], offset[3];
+  shipsim_rotation_zyx(phi, theta, psi, rotation);
+  shipsim_mat3_vec(rotation, r, offset);
+  out[0] = north - offset[0];
+  out[1] = east - offset[1];
 }
 
 void shipsim_dp_console_gnss(shipsim_dp_console *c, double time, shipsim_sensor_quality q,
@@ -296,7 +295,7 @@ int shipsim_dp_console_set_setpoint(shipsim_dp_console *c, double north, double 
     return SHIPSIM_E_RANGE;
   }
   if (c->mode == SHIPSIM_DP_AUTO_HEADING) {
-    c->reference.target[2] = shipsim__dp_wrap_pi(heading);
+    c->reference.target[2] = shipsim_wrap_pi(heading);
     return SHIPSIM_OK;
   }
   if (c->mode != SHIPSIM_DP_AUTO_POSITION && c->mode != SHIPSIM_DP_MOVE) {
@@ -306,7 +305,7 @@ int shipsim_dp_console_set_setpoint(shipsim_dp_console *c, double north, double 
   }
   c->reference.target[0] = north;
   c->reference.target[1] = east;
-  c->reference.target[2] = shipsim__dp_wrap_pi(heading);
+  c->reference.target[2] = shipsim_wrap_pi(heading);
   c->mode = SHIPSIM_DP_MOVE;
   return SHIPSIM_OK;
 }
@@ -467,7 +466,7 @@ void shipsim_dp_console_step(shipsim_dp_console *c, double time, double dt,
   if (c->mode == SHIPSIM_DP_MOVE) {
     const double d = hypot(c->reference.target[0] - c->reference.position[0],
                            c->reference.target[1] - c->reference.position[1]);
-    const double h = fabs(shipsim__dp_wrap_pi(c->reference.target[2] - c->reference.position[2]));
+    const double h = fabs(shipsim_wrap_pi(c->reference.target[2] - c->reference.position[2]));
     const double v = hypot(c->reference.velocity[0], c->reference.velocity[1]);
     if (d < c->settings.arrival_distance && h < c->settings.arrival_heading && v < 0.01)
       c->mode = SHIPSIM_DP_AUTO_POSITION;
@@ -487,7 +486,7 @@ void shipsim_dp_console_deviation(const shipsim_dp_console *c, double *distance,
 {
   *distance = hypot(c->observer.eta[0] - c->reference.position[0],
                     c->observer.eta[1] - c->reference.position[1]);
-  *heading = shipsim__dp_wrap_pi(c->observer.eta[2] - c->reference.position[2]);
+  *heading = shipsim_wrap_pi(c->observer.eta[2] - c->reference.position[2]);
 }
 
 static const char *const mode_names[] = {"standby", "joystick", "auto-heading",

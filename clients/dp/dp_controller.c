@@ -22,13 +22,13 @@
  * of a 10 m move overshoots it and takes minutes to unwind), and a clamp |Ki z| <=
  * integral_limit times that DOF's thrust capacity.
  */
-#include "dp_internal.h"
 #include "shipsim/dp_controller.h"
 
 #include <math.h>
 #include <string.h>
 
 #include "shipsim/dp_allocation.h"
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define MOVING_SPEED 0.01            /* m/s of the reference */
@@ -82,7 +82,7 @@ static void terms(shipsim_dp_controller *c, const double eta[3], const double nu
   const double cs = cos(psi), sn = sin(psi);
   error_ned[0] = eta[0] - ref->position[0];
   error_ned[1] = eta[1] - ref->position[1];
-  error_ned[2] = shipsim__dp_wrap_pi(eta[2] - ref->position[2]);
+  error_ned[2] = shipsim_wrap_pi(eta[2] - ref->position[2]);
   const double e_body[3] = {cs * error_ned[0] + sn * error_ned[1],
                             -sn * error_ned[0] + cs * error_ned[1], error_ned[2]};
   const double v_d[3] = {cs * ref->velocity[0] + sn * ref->velocity[1],

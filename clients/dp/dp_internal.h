@@ -4,9 +4,6 @@
 
 #include "shipsim/dp_console.h"
 
-/* Wrap to (-pi, pi] (dp_model.c). */
-double shipsim__dp_wrap_pi(double a);
-
 /* Raise and clear the alarms for the console's state after a step (dp_alarms.c). */
 void shipsim__dp_alarms_update(shipsim_dp_console *c);
 

@@ -22,8 +22,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "dp_internal.h"
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/sensors.h"
 #include "shipsim/wind.h"
 
@@ -34,20 +34,6 @@
 #define ZONE_DISTANCE 40.0
 
 static const unsigned dof[3] = {0, 1, 5};
-
-double shipsim__dp_wrap_pi(double a)
-{
-  a = fmod(a + PI, 2.0 * PI);
-  if (a <= 0.0)
-    a += 2.0 * PI;
-  return a - PI;
-}
-
-static double wrap_2pi(double a)
-{
-  a = fmod(a, 2.0 * PI);
-  return a < 0.0 ? a + 2.0 * PI : a;
-}
 
 void shipsim_dp_model_estimate(double mass, double length, double beam, shipsim_dp_model *out)
 {
@@ -71,8 +57,8 @@ void shipsim_dp_model_estimate(double mass, double length, double beam, shipsim_
 
 static bool inside(const shipsim_dp_zone *z, double a)
 {
-  const double width = wrap_2pi(z->to - z->from);
-  return wrap_2pi(a - z->from) < width;
+  const double width = shipsim_wrap_2pi(z->to - z->from);
+  return shipsim_wrap_2pi(a - z->from) < width;
 }
 
 bool shipsim_dp_in_zone(const shipsim_dp_thruster *t, double a)
@@ -109,8 +95,8 @@ void shipsim_dp_model_add_zones(shipsim_dp_model *m)
         continue;
       /* the jet goes opposite to the thrust: thrust pointing away from the other one */
       double thrust_dir = atan2(o->y - t->y, o->x - t->x) + PI;
-      t->zones[t->zone_count].from = wrap_2pi(thrust_dir - ZONE_HALF_WIDTH);
-      t->zones[t->zone_count].to = wrap_2pi(thrust_dir + ZONE_HALF_WIDTH);
+      t->zones[t->zone_count].from = shipsim_wrap_2pi(thrust_dir - ZONE_HALF_WIDTH);
+      t->zones[t->zone_count].to = shipsim_wrap_2pi(thrust_dir + ZONE_HALF_WIDTH);
       t->zones[t->zone_count].protects = (int)j;
       t->zone_count++;
     }

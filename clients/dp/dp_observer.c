@@ -28,11 +28,12 @@
  * gone when the GNSS is): dead reckoning then froze a bias several kN wrong and drifted
  * 6 m in a minute in Hs 2.5 m. K3 = 0.01 K4 and T_b = 10 000 s halve that.
  */
-#include "dp_internal.h"
 #include "shipsim/dp_observer.h"
 
 #include <math.h>
 #include <string.h>
+
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define MAX_SUBSTEP 0.02
@@ -87,7 +88,7 @@ void shipsim_dp_observer_set(shipsim_dp_observer *obs, const double y[3])
   memset(obs->nu, 0, sizeof obs->nu);
   memset(obs->bias, 0, sizeof obs->bias);
   memcpy(obs->eta, y, sizeof obs->eta);
-  obs->eta[2] = shipsim__dp_wrap_pi(obs->eta[2]);
+  obs->eta[2] = shipsim_wrap_pi(obs->eta[2]);
   obs->initialised = true;
 }
 
@@ -96,7 +97,7 @@ void shipsim_dp_observer_innovation(const shipsim_dp_observer *obs, const double
 {
   for (int i = 0; i < 3; i++)
     out[i] = y[i] - (obs->eta[i] + obs->xi[3 + i]);
-  out[2] = shipsim__dp_wrap_pi(out[2]);
+  out[2] = shipsim_wrap_pi(out[2]);
 }
 
 /* State: xi[6], eta[3], b[3], nu[3] = 15 values. */
@@ -114,7 +115,7 @@ static void derivative(const derivative_input *in, const double x[15], double dx
   double innovation[3];
   for (int i = 0; i < 3; i++)
     innovation[i] = in->valid[i] ? in->y[i] - (eta[i] + xi[3 + i]) : 0.0;
-  innovation[2] = in->valid[2] ? shipsim__dp_wrap_pi(innovation[2]) : 0.0;
+  innovation[2] = in->valid[2] ? shipsim_wrap_pi(innovation[2]) : 0.0;
   const double psi = in->valid[2] ? in->y[2] : eta[2];
   const double c = cos(psi), s = sin(psi);
   const double w0 = g->wave_frequency, wc = g->cutoff_ratio * w0;
@@ -170,5 +171,5 @@ void shipsim_dp_observer_step(shipsim_dp_observer *obs, double dt, const double 
   memcpy(obs->eta, x + 6, sizeof obs->eta);
   memcpy(obs->bias, x + 9, sizeof obs->bias);
   memcpy(obs->nu, x + 12, sizeof obs->nu);
-  obs->eta[2] = shipsim__dp_wrap_pi(obs->eta[2]);
+  obs->eta[2] = shipsim_wrap_pi(obs->eta[2]);
 }

@@ -12,11 +12,12 @@
  * path with no overshoot for zeta >= 1. Integrated with fixed sub-steps of at most
  * 0.05 s (explicit Euler on the jerk, exact for the limits).
  */
-#include "dp_internal.h"
 #include "shipsim/dp_reference.h"
 
 #include <math.h>
 #include <string.h>
+
+#include "shipsim/scalar_math.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -61,7 +62,7 @@ void shipsim_dp_reference_step(shipsim_dp_reference *ref, double dt)
       const double w = l->omega[i], z = l->zeta[i];
       double error = ref->target[i] - ref->position[i];
       if (i == 2)
-        error = shipsim__dp_wrap_pi(error);
+        error = shipsim_wrap_pi(error);
       const double jerk = w * w * w * error - (2.0 * z + 1.0) * w * w * ref->velocity[i] -
                           (2.0 * z + 1.0) * w * ref->acceleration[i];
       double a = clamp(ref->acceleration[i] + h * jerk, l->max_acceleration[i]);
@@ -75,6 +76,6 @@ void shipsim_dp_reference_step(shipsim_dp_reference *ref, double dt)
       ref->velocity[i] = v;
       ref->position[i] += h * v;
     }
-    ref->position[2] = shipsim__dp_wrap_pi(ref->position[2]);
+    ref->position[2] = shipsim_wrap_pi(ref->position[2]);
   }
 }

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "shipsim/environment.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/seakeeping.h"
 #include "shipsim/sensor_random.h"
 #include "shipsim/sensors.h"
@@ -44,12 +45,6 @@ struct shipsim_dp_sim {
   uint64_t tick;
   bool engaged;
 };
-
-static double wrap_2pi(double a)
-{
-  a = fmod(a, 2.0 * PI);
-  return a < 0.0 ? a + 2.0 * PI : a;
-}
 
 shipsim_dp_sim *shipsim_dp_sim_create(const shipsim_dp_sim_options *o, char *error,
                                       unsigned error_size)
@@ -82,7 +77,7 @@ shipsim_dp_sim *shipsim_dp_sim_create(const shipsim_dp_sim_options *o, char *err
   s->vessel = shipsim_vessel_create(o->vessel, NULL, &diag);
   if (s->vessel == NULL)
     goto fail;
-  const double eta[6] = {0, 0, 0, 0, 0, wrap_2pi(o->heading)};
+  const double eta[6] = {0, 0, 0, 0, 0, shipsim_wrap_2pi(o->heading)};
   const double nu[6] = {0};
   shipsim_vessel_set_state(s->vessel, 0.0, eta, nu, NULL);
   shipsim_vessel_set_environment(s->vessel, s->environment);
