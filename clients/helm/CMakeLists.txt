@@ -5,7 +5,7 @@ find_package(Curses REQUIRED)
 
 add_library(helm_core STATIC helm_orders.c helm_protocol.c)
 target_include_directories(helm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helm_core PUBLIC shipsim_text PRIVATE ${MATH_LIBRARY} shipsim_warnings)
+target_link_libraries(helm_core PUBLIC shipsim_text PRIVATE shipsim_math shipsim_warnings)
 
 add_executable(shipsim-helm helm_main.c helm_app.c helm_link.c helm_screen.c)
 target_include_directories(shipsim-helm PRIVATE ${CURSES_INCLUDE_DIRS})

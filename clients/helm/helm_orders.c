@@ -15,19 +15,10 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "shipsim/scalar_math.h"
+
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
-
-static double clamp(double x, double lo, double hi)
-{
-  return x < lo ? lo : (x > hi ? hi : x);
-}
-
-static double wrap_2pi(double a)
-{
-  a = fmod(a, 2.0 * PI);
-  return a < 0.0 ? a + 2.0 * PI : a;
-}
 
 void helm_orders_init(helm_orders *o)
 {
@@ -171,7 +162,7 @@ int helm_orders_apply(helm_orders *o, const helm_action *a, const helm_vessel *v
   case HELM_RUDDER_BY:
     if (o->mode != HELM_FOLLOW_UP)
       return fail(error, size, "the rudder is ordered in follow-up mode (f)");
-    next.rudder = clamp(o->rudder + a->value, -max_rudder, max_rudder);
+    next.rudder = shipsim_clamp(o->rudder + a->value, -max_rudder, max_rudder);
     break;
   case HELM_TILLER:
     next.mode = HELM_NON_FOLLOW_UP;
@@ -179,7 +170,7 @@ int helm_orders_apply(helm_orders *o, const helm_action *a, const helm_vessel *v
     break;
   case HELM_HEADING:
     next.mode = HELM_AUTOPILOT;
-    next.heading = wrap_2pi(a->value);
+    next.heading = shipsim_wrap_2pi(a->value);
     if (a->has_rot)
       next.rot_limit = a->rot;
     else if (o->mode != HELM_AUTOPILOT)
@@ -192,7 +183,7 @@ int helm_orders_apply(helm_orders *o, const helm_action *a, const helm_vessel *v
   case HELM_HEADING_BY:
     if (o->mode != HELM_AUTOPILOT)
       return fail(error, size, "the set heading is changed in autopilot mode (a)");
-    next.heading = wrap_2pi(o->heading + a->value);
+    next.heading = shipsim_wrap_2pi(o->heading + a->value);
     break;
   case HELM_ROT_LIMIT:
   case HELM_ROT_LIMIT_BY:
@@ -206,11 +197,11 @@ int helm_orders_apply(helm_orders *o, const helm_action *a, const helm_vessel *v
     if (a->kind == HELM_ROT_LIMIT)
       next.rot_limit = a->value;
     else if (a->kind == HELM_ROT_LIMIT_BY)
-      next.rot_limit = clamp(rot + a->value, 1.0 / 60.0 * DEG, 300.0 / 60.0 * DEG);
+      next.rot_limit = shipsim_clamp(rot + a->value, 1.0 / 60.0 * DEG, 300.0 / 60.0 * DEG);
     else if (a->kind == HELM_RUDDER_LIMIT)
       next.rudder_limit = a->value;
     else
-      next.rudder_limit = clamp(rudder + a->value, 1.0 * DEG, max_rudder);
+      next.rudder_limit = shipsim_clamp(rudder + a->value, 1.0 * DEG, max_rudder);
     break;
   }
   case HELM_MODE:
@@ -222,7 +213,7 @@ int helm_orders_apply(helm_orders *o, const helm_action *a, const helm_vessel *v
     } else if (a->mode == HELM_NON_FOLLOW_UP) {
       next.tiller = 0;
     } else {
-      next.heading = wrap_2pi(s->heading);
+      next.heading = shipsim_wrap_2pi(s->heading);
       if (o->mode != HELM_AUTOPILOT)
         next.rot_limit = next.rudder_limit = 0.0;
     }
