@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "motion_math.h"
+#include "shipsim/vector3.h"
 
 static bool all_finite(const double *x, int n)
 {
@@ -29,23 +30,23 @@ bool shipsim_cue_from_sample(const shipsim_motion_sample *sample, const double c
   const double *v_dot = sample->acceleration, *w_dot = sample->acceleration + 3;
 
   double a[3], t[3], wr[3], wwr[3];
-  shipsim_motion_cross(w, v, t);
+  shipsim_cross3(w, v, t);
   for (int i = 0; i < 3; i++)
     a[i] = v_dot[i] + t[i];
-  shipsim_motion_cross(w_dot, cue_point, t);
-  shipsim_motion_cross(w, cue_point, wr);
-  shipsim_motion_cross(w, wr, wwr);
+  shipsim_cross3(w_dot, cue_point, t);
+  shipsim_cross3(w, cue_point, wr);
+  shipsim_cross3(w, wr, wwr);
 
   double r[9], gravity_ned[3] = {0.0, 0.0, SHIPSIM_MOTION_G}, gravity_body[3], lever[3];
-  shipsim_motion_rotation(sample->pose[3], sample->pose[4], sample->pose[5], r);
-  shipsim_motion_rotate_transposed(r, gravity_ned, gravity_body);
-  shipsim_motion_rotate(r, cue_point, lever);
+  shipsim_rotation_zyx(sample->pose[3], sample->pose[4], sample->pose[5], r);
+  shipsim_mat3_transposed_vec(r, gravity_ned, gravity_body);
+  shipsim_mat3_vec(r, cue_point, lever);
 
   /* the cue point's velocity in NED, for the heave rate */
   double point_velocity[3], point_velocity_ned[3], euler_rates[3];
   for (int i = 0; i < 3; i++)
     point_velocity[i] = v[i] + wr[i];
-  shipsim_motion_rotate(r, point_velocity, point_velocity_ned);
+  shipsim_mat3_vec(r, point_velocity, point_velocity_ned);
   shipsim_motion_euler_rates(sample->pose[3], sample->pose[4], w, euler_rates);
 
   shipsim_cue c;

@@ -9,6 +9,7 @@
 
 #include "motion_math.h"
 #include "ramp.h"
+#include "shipsim/vector3.h"
 
 /* The sample period is measured, smoothed, and kept in this range (s). */
 #define PERIOD_MIN 0.002
@@ -250,8 +251,8 @@ int shipsim_motion_driver_disengage(shipsim_motion_driver *d, const char **why)
 static void about_centre(const double c[3], const double pose[6], double q[6], double sign)
 {
   double r[9], rc[3];
-  shipsim_motion_rotation(pose[3], pose[4], pose[5], r);
-  shipsim_motion_rotate(r, c, rc);
+  shipsim_rotation_zyx(pose[3], pose[4], pose[5], r);
+  shipsim_mat3_vec(r, c, rc);
   for (int k = 0; k < 3; k++)
     q[k] = pose[k] + sign * (c[k] - rc[k]);
   q[3] = pose[3];

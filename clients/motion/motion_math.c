@@ -1,17 +1,7 @@
-/* motion_math.c — 3-vectors, rotations and a 6x6 solve for the motion driver (motion_math.h). */
+/* motion_math.c — dot, norm, Euler rates, a 6x6 solve for the motion driver (motion_math.h). */
 #include "motion_math.h"
 
 #include <math.h>
-
-void shipsim_motion_cross(const double a[3], const double b[3], double out[3])
-{
-  double x = a[1] * b[2] - a[2] * b[1];
-  double y = a[2] * b[0] - a[0] * b[2];
-  double z = a[0] * b[1] - a[1] * b[0];
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-}
 
 double shipsim_motion_dot(const double a[3], const double b[3])
 {
@@ -21,34 +11,6 @@ double shipsim_motion_dot(const double a[3], const double b[3])
 double shipsim_motion_norm(const double a[3])
 {
   return sqrt(shipsim_motion_dot(a, a));
-}
-
-void shipsim_motion_rotation(double roll, double pitch, double yaw, double r[9])
-{
-  const double cf = cos(roll), sf = sin(roll);
-  const double ct = cos(pitch), st = sin(pitch);
-  const double cp = cos(yaw), sp = sin(yaw);
-  r[0] = cp * ct;
-  r[1] = -sp * cf + cp * st * sf;
-  r[2] = sp * sf + cp * cf * st;
-  r[3] = sp * ct;
-  r[4] = cp * cf + sf * st * sp;
-  r[5] = -cp * sf + st * sp * cf;
-  r[6] = -st;
-  r[7] = ct * sf;
-  r[8] = ct * cf;
-}
-
-void shipsim_motion_rotate(const double r[9], const double x[3], double out[3])
-{
-  for (int i = 0; i < 3; i++)
-    out[i] = r[3 * i] * x[0] + r[3 * i + 1] * x[1] + r[3 * i + 2] * x[2];
-}
-
-void shipsim_motion_rotate_transposed(const double r[9], const double x[3], double out[3])
-{
-  for (int i = 0; i < 3; i++)
-    out[i] = r[i] * x[0] + r[3 + i] * x[1] + r[6 + i] * x[2];
 }
 
 void shipsim_motion_euler_rates(double roll, double pitch, const double w[3], double rates[3])

@@ -1,33 +1,25 @@
 /*
- * motion_math.h — the small dense algebra of the motion-platform driver: 3-vectors,
- * rotation matrices from roll-pitch-yaw angles, the Euler-rate transform and a 6x6
- * linear solve. Row-major, no allocation, no I/O.
+ * motion_math.h — the small dense algebra of the motion-platform driver beyond the shared
+ * 3-vectors and rotations of shipsim/vector3.h: dot and norm, the Euler-rate transform and
+ * a 6x6 linear solve. Row-major, no allocation, no I/O.
  *
  * Angles are zyx Euler angles (roll phi, pitch theta, yaw psi) as in SNAME / Fossen
- * (2021, ch. 2.2): R = Rz(psi) Ry(theta) Rx(phi) maps a vector given in the rotated
- * (body or platform) frame into the reference (NED or base) frame.
+ * (2021, ch. 2.2), as in shipsim_rotation_zyx.
  */
 #ifndef SHIPSIM_MOTION_MATH_H
 #define SHIPSIM_MOTION_MATH_H
 
 #include <stdbool.h>
 
-#define SHIPSIM_MOTION_PI 3.14159265358979323846
-#define SHIPSIM_MOTION_DEG (SHIPSIM_MOTION_PI / 180.0)
+#include "shipsim/scalar_math.h"
+
+#define SHIPSIM_MOTION_PI SHIPSIM_PI
+#define SHIPSIM_MOTION_DEG SHIPSIM_DEG
 /* Standard gravity, m/s^2 (CGPM 1901; the value every washout paper uses). */
 #define SHIPSIM_MOTION_G 9.80665
 
-/* out = a x b (out may alias a or b). */
-void shipsim_motion_cross(const double a[3], const double b[3], double out[3]);
 double shipsim_motion_dot(const double a[3], const double b[3]);
 double shipsim_motion_norm(const double a[3]);
-
-/* R = Rz(yaw) Ry(pitch) Rx(roll), row-major 3x3. */
-void shipsim_motion_rotation(double roll, double pitch, double yaw, double r[9]);
-
-/* out = R x and out = R^T x for a row-major 3x3 R (out must not alias x). */
-void shipsim_motion_rotate(const double r[9], const double x[3], double out[3]);
-void shipsim_motion_rotate_transposed(const double r[9], const double x[3], double out[3]);
 
 /*
  * Euler-angle rates from the body-frame angular velocity w (Fossen 2021, eq. 2.41):

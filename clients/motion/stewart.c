@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "motion_math.h"
+#include "shipsim/vector3.h"
 
 /* l_i = p + R P_i - B_i, and R P_i (needed by the Jacobian). */
 static void leg_vectors(const shipsim_stewart_geometry *g, const double q[6],
@@ -12,9 +13,9 @@ static void leg_vectors(const shipsim_stewart_geometry *g, const double q[6],
                         double arms[SHIPSIM_STEWART_LEGS][3])
 {
   double r[9];
-  shipsim_motion_rotation(q[3], q[4], q[5], r);
+  shipsim_rotation_zyx(q[3], q[4], q[5], r);
   for (int i = 0; i < SHIPSIM_STEWART_LEGS; i++) {
-    shipsim_motion_rotate(r, g->platform[i], arms[i]);
+    shipsim_mat3_vec(r, g->platform[i], arms[i]);
     for (int k = 0; k < 3; k++)
       legs[i][k] = q[k] + arms[i][k] - g->base[i][k];
   }
@@ -45,7 +46,7 @@ void shipsim_stewart_jacobian(const shipsim_stewart_geometry *g, const double q[
     const double length = shipsim_motion_norm(legs[i]);
     for (int k = 0; k < 3; k++)
       n[k] = legs[i][k] / length;
-    shipsim_motion_cross(arms[i], n, moment);
+    shipsim_cross3(arms[i], n, moment);
     for (int k = 0; k < 3; k++) {
       jacobian[6 * i + k] = n[k];
       jacobian[6 * i + 3 + k] = shipsim_motion_dot(axes[k], moment);

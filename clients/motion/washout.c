@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "motion_math.h"
+#include "shipsim/vector3.h"
 
 /* A scaled cue component keeps its sign up to the knee of its soft limit (80 %). */
 #define SCALE_KNEE 0.8
@@ -78,8 +79,8 @@ static void inertial_acceleration(const double attitude[3], const double force[3
                                   double out[3])
 {
   double r[9];
-  shipsim_motion_rotation(attitude[0], attitude[1], attitude[2], r);
-  shipsim_motion_rotate(r, force, out);
+  shipsim_rotation_zyx(attitude[0], attitude[1], attitude[2], r);
+  shipsim_mat3_vec(r, force, out);
   out[2] += SHIPSIM_MOTION_G;
 }
 

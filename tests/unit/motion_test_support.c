@@ -14,6 +14,7 @@
 #include "motion_math.h"
 #include "shipsim/config.h"
 #include "shipsim/session.h"
+#include "shipsim/vector3.h"
 
 #define DEG SHIPSIM_MOTION_DEG
 #define PI SHIPSIM_MOTION_PI
@@ -80,10 +81,10 @@ static void sample_from_pose(pose_function pose, const void *context, double t,
       ddt * cf - dt * df * sf + ddp * ct * sf - dp * dt * st * sf + dp * df * ct * cf,
       -ddt * sf - dt * df * cf + ddp * ct * cf - dp * dt * st * cf - dp * df * ct * sf};
   double r[9], v[3], a[3], wv[3];
-  shipsim_motion_rotation(now[3], now[4], now[5], r);
-  shipsim_motion_rotate_transposed(r, rate, v);
-  shipsim_motion_rotate_transposed(r, accel, a);
-  shipsim_motion_cross(w, v, wv);
+  shipsim_rotation_zyx(now[3], now[4], now[5], r);
+  shipsim_mat3_transposed_vec(r, rate, v);
+  shipsim_mat3_transposed_vec(r, accel, a);
+  shipsim_cross3(w, v, wv);
   memset(out, 0, sizeof *out);
   out->sim_time_ns = llround(t * 1e9);
   memcpy(out->pose, now, sizeof out->pose);
