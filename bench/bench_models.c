@@ -14,8 +14,8 @@
 #include <time.h>
 
 #include "validate.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
 #define MAX_VESSELS 16
 
 static double cpu_seconds(void)
@@ -47,7 +47,7 @@ static int measure(const char *vessel, double tick, double seconds)
   const double start = cpu_seconds();
   for (long k = 0; k < ticks; k++) {
     if (k == ticks / 10)
-      validate_ship_helm(ship, 20.0 * PI / 180.0);
+      validate_ship_helm(ship, 20.0 * SHIPSIM_PI / 180.0);
     if (validate_ship_step(ship, &r, &error) != 0) {
       fprintf(stderr, "bench_models: %s: %s\n", vessel, error.message);
       validate_finish(&ship, &r);

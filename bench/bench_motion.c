@@ -46,11 +46,9 @@
 
 #include "client_dds.h"
 #include "motion_driver.h"
-#include "motion_math.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
-#define PI SHIPSIM_MOTION_PI
-#define DEG SHIPSIM_MOTION_DEG
 #define MAX_SAMPLES 200000
 
 static double cpu_seconds(void)
@@ -63,20 +61,20 @@ static double cpu_seconds(void)
 /* A vessel rolling 10 deg / 12 s, pitching 2 deg / 8 s and heaving 1 m / 10 s at 5 m/s. */
 static void vessel_at(double t, shipsim_motion_sample *s)
 {
-  const double wr = 2 * PI / 12.0, wp = 2 * PI / 8.0, wh = 2 * PI / 10.0;
+  const double wr = 2 * SHIPSIM_PI / 12.0, wp = 2 * SHIPSIM_PI / 8.0, wh = 2 * SHIPSIM_PI / 10.0;
   memset(s, 0, sizeof *s);
   s->sim_time_ns = llround(t * 1e9);
   s->pose[0] = 5.0 * t;
   s->pose[2] = 1.0 * sin(wh * t);
-  s->pose[3] = 10 * DEG * sin(wr * t);
-  s->pose[4] = 2 * DEG * sin(wp * t);
+  s->pose[3] = 10 * SHIPSIM_DEG * sin(wr * t);
+  s->pose[4] = 2 * SHIPSIM_DEG * sin(wp * t);
   s->velocity[0] = 5.0;
   s->velocity[2] = wh * cos(wh * t);
-  s->velocity[3] = 10 * DEG * wr * cos(wr * t);
-  s->velocity[4] = 2 * DEG * wp * cos(wp * t);
+  s->velocity[3] = 10 * SHIPSIM_DEG * wr * cos(wr * t);
+  s->velocity[4] = 2 * SHIPSIM_DEG * wp * cos(wp * t);
   s->acceleration[2] = -wh * wh * sin(wh * t);
-  s->acceleration[3] = -10 * DEG * wr * wr * sin(wr * t);
-  s->acceleration[4] = -2 * DEG * wp * wp * sin(wp * t);
+  s->acceleration[3] = -10 * SHIPSIM_DEG * wr * wr * sin(wr * t);
+  s->acceleration[4] = -2 * SHIPSIM_DEG * wp * wp * sin(wp * t);
   memcpy(s->wave_motion, s->pose, sizeof s->wave_motion);
   s->wave_motion[0] = 0.0;
 }

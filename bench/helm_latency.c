@@ -23,10 +23,8 @@
 #include "client_options.h"
 #include "client_session.h"
 #include "client_station.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 static const char *program = "helm_latency";
 
@@ -142,7 +140,7 @@ int main(int argc, char **argv)
     shipsim_client_sleep((double)(seed >> 16 & 0x7fff) / 32768.0 * 0.025);
     shipsim_station_link_take_events(link, NULL, NULL); /* the ACKs of earlier orders */
     c.command_id = shipsim_station_link_next_command_id(link);
-    c.rudder_order = ((double)(k % 20) - 9.5) * DEG; /* never the one before */
+    c.rudder_order = ((double)(k % 20) - 9.5) * SHIPSIM_DEG; /* never the one before */
     const double written = shipsim_client_now();
     dds_write(helm, &c);
     const double seen = wait_for_order(state_reader, waitset, vessel, c.rudder_order, 2.0, link);

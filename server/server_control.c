@@ -16,8 +16,7 @@
 #include "shipsim/authority.h"
 #include "shipsim/environment.h"
 #include "shipsim/faults.h"
-
-#define PI 3.14159265358979323846
+#include "shipsim/scalar_math.h"
 
 static void answer(shipsim_server *s, const shipsim_sim_command *c, bool ok,
                    shipsim_refusal_code code, const char *field, const char *format, ...)
@@ -88,11 +87,11 @@ static void set_environment(shipsim_server *s, const shipsim_sim_command *c)
   shipsim_environment_settings(shipsim_session_environment(s->session), &target);
   if (c->set_wind) {
     target.wind_speed = c->wind_speed;
-    target.wind_direction_deg = c->wind_direction * 180.0 / PI;
+    target.wind_direction_deg = c->wind_direction * 180.0 / SHIPSIM_PI;
   }
   if (c->set_current) {
     target.current_speed = c->current_speed;
-    target.current_direction_deg = c->current_direction * 180.0 / PI;
+    target.current_direction_deg = c->current_direction * 180.0 / SHIPSIM_PI;
   }
   if (c->set_sea) {
     for (unsigned i = 0; i < c->sea_count && i < SHIPSIM_MAX_SEA_SYSTEMS; i++) {

@@ -25,8 +25,8 @@
 #include <string.h>
 
 #include "dp_internal.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
 #define HYSTERESIS 0.9
 
 static const char *const names[SHIPSIM_DP_ALARM_COUNT] = {
@@ -105,7 +105,7 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
   snprintf(text, sizeof text, "%.1f m off the setpoint", distance);
   level(c, SHIPSIM_DP_ALARM_POSITION_WARNING, position, distance, s->position_warning, text);
   level(c, SHIPSIM_DP_ALARM_POSITION, position, distance, s->position_alarm, text);
-  snprintf(text, sizeof text, "heading %.1f deg off", heading * 180.0 / PI);
+  snprintf(text, sizeof text, "heading %.1f deg off", heading * 180.0 / SHIPSIM_PI);
   level(c, SHIPSIM_DP_ALARM_HEADING_WARNING, hold_heading, fabs(heading), s->heading_warning, text);
   level(c, SHIPSIM_DP_ALARM_HEADING, hold_heading, fabs(heading), s->heading_alarm, text);
 

@@ -55,7 +55,6 @@
 
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
 #define MAX_VARS (2 * SHIPSIM_DP_MAX_THRUSTERS)
 #define MAX_DISCS SHIPSIM_DP_MAX_THRUSTERS
 #define SHORTFALL_WEIGHT 1.0e3
@@ -352,21 +351,21 @@ static double power_cost(const problem *p, const double *x)
 
 static bool full_circle(const shipsim_dp_thruster *t)
 {
-  return t->max_azimuth - t->min_azimuth >= 2.0 * PI - 1e-9;
+  return t->max_azimuth - t->min_azimuth >= 2.0 * SHIPSIM_PI - 1e-9;
 }
 
 /* Power weight p_j: actuator-disc power at full thrust, the diameter estimated from K. */
 static double power_weight(const shipsim_dp_thruster *t)
 {
   double d4 = 3600.0 * t->thrust_coefficient / (RHO * ASSUMED_KT0);
-  double area = PI / 4.0 * sqrt(d4 > 0.0 ? d4 : 1.0);
+  double area = SHIPSIM_PI / 4.0 * sqrt(d4 > 0.0 ? d4 : 1.0);
   return pow(t->max_thrust, 1.5) / sqrt(2.0 * RHO * area);
 }
 
 /* Does turning from a by delta (signed) pass through a forbidden zone? */
 static bool path_blocked(const shipsim_dp_model *m, unsigned i, double a, double delta)
 {
-  const int steps = (int)ceil(fabs(delta) / (PI / 180.0)) + 1;
+  const int steps = (int)ceil(fabs(delta) / (SHIPSIM_PI / 180.0)) + 1;
   for (int k = 1; k <= steps; k++)
     if (shipsim_dp_in_active_zone(m, i, a + delta * (double)k / (double)steps))
       return true;
@@ -381,8 +380,8 @@ static double out_of_zone(const shipsim_dp_model *m, unsigned i, double a)
     const int other = t->zones[z].protects;
     if (other >= 0 && (unsigned)other < m->thruster_count && !m->thrusters[other].available)
       continue;
-    double width = fmod(t->zones[z].to - t->zones[z].from + 4.0 * PI, 2.0 * PI);
-    double into = fmod(a - t->zones[z].from + 4.0 * PI, 2.0 * PI);
+    double width = fmod(t->zones[z].to - t->zones[z].from + 4.0 * SHIPSIM_PI, 2.0 * SHIPSIM_PI);
+    double into = fmod(a - t->zones[z].from + 4.0 * SHIPSIM_PI, 2.0 * SHIPSIM_PI);
     if (into < width)
       return into < width / 2.0 ? t->zones[z].from - 1e-6 : t->zones[z].to + 1e-6;
   }
@@ -401,7 +400,7 @@ static double turn(const shipsim_dp_model *m, unsigned i, double now, double wan
   wanted = out_of_zone(m, i, wanted);
   double d = shipsim_wrap_pi(wanted - now);
   if (path_blocked(m, i, now, d)) {
-    double other = d > 0.0 ? d - 2.0 * PI : d + 2.0 * PI;
+    double other = d > 0.0 ? d - 2.0 * SHIPSIM_PI : d + 2.0 * SHIPSIM_PI;
     if (path_blocked(m, i, now, other))
       return now;
     d = other;
@@ -451,7 +450,7 @@ int shipsim_dp_allocate(const shipsim_dp_model *m, const double tau[3],
   double total = 0.0;
   for (unsigned j = 0; j < m->thruster_count; j++) {
     out->azimuth[j] = m->thrusters[j].kind == SHIPSIM_DP_AZIMUTH ? azimuth_now[j]
-                      : m->thrusters[j].kind == SHIPSIM_DP_TUNNEL ? PI / 2.0 : 0.0;
+                      : m->thrusters[j].kind == SHIPSIM_DP_TUNNEL ? SHIPSIM_PI / 2.0 : 0.0;
     if (m->thrusters[j].available)
       total += m->thrusters[j].max_thrust;
   }
@@ -476,7 +475,7 @@ int shipsim_dp_allocate(const shipsim_dp_model *m, const double tau[3],
       double cx[3], cy[3];
       /* the two forces along and across where the azimuth points now; turning costs */
       column(t, azimuth_now[j], scale, cx);
-      column(t, azimuth_now[j] + PI / 2.0, scale, cy);
+      column(t, azimuth_now[j] + SHIPSIM_PI / 2.0, scale, cy);
       for (unsigned k = 0; k < 3; k++) {
         p.b[k][p.n] = cx[k];
         p.b[k][p.n + 1] = cy[k];
@@ -492,7 +491,7 @@ int shipsim_dp_allocate(const shipsim_dp_model *m, const double tau[3],
       p.n += 2;
     } else {
       double c[3];
-      column(t, t->kind == SHIPSIM_DP_TUNNEL ? PI / 2.0 : 0.0, scale, c);
+      column(t, t->kind == SHIPSIM_DP_TUNNEL ? SHIPSIM_PI / 2.0 : 0.0, scale, c);
       for (unsigned k = 0; k < 3; k++)
         p.b[k][p.n] = c[k];
       p.weight[p.n] = w;

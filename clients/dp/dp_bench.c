@@ -17,10 +17,9 @@
 #include "dp_commands.h"
 #include "dp_trials.h"
 #include "shipsim/config.h"
+#include "shipsim/scalar_math.h"
 
 #define PROGRAM "shipsim-dp bench"
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 static const char usage[] =
     "usage: shipsim-dp bench [--vessel NAME|FILE] [--hs M] [--tp S] [--wind-mps W]\n"
@@ -123,8 +122,8 @@ int shipsim_dp_bench_main(int argc, char **argv)
   shipsim_dp_sim_options o = {
       .vessel = vessel,
       .weather = {.hs = hs, .tp = tp, .wind_speed = wind, .current_speed = current,
-                  .direction = direction * DEG, .gusts = gusts},
-      .heading = heading * DEG, .seed = (uint64_t)seed, .gains = &gains,
+                  .direction = direction * SHIPSIM_DEG, .gusts = gusts},
+      .heading = heading * SHIPSIM_DEG, .seed = (uint64_t)seed, .gains = &gains,
       .reference = &reference, .wind_feedforward = feedforward};
   shipsim_dp_keeping_result r;
   char error[256] = "";
@@ -147,8 +146,8 @@ int shipsim_dp_bench_main(int argc, char **argv)
            "\"thruster_utilisation\": [",
            vessel->name, path, hs, tp, wind, gusts ? "true" : "false", current, direction, heading,
            minutes, warmup, fail, seed,
-           feedforward ? "true" : "false", r.footprint_p95, r.footprint_lf_p95, r.heading_p95 / DEG,
-           r.heading_lf_p95 / DEG,
+           feedforward ? "true" : "false", r.footprint_p95, r.footprint_lf_p95,
+           r.heading_p95 / SHIPSIM_DEG, r.heading_lf_p95 / SHIPSIM_DEG,
            r.max_excursion, r.saturated_fraction, r.alarms_raised, r.wall);
     for (unsigned j = 0; j < r.thruster_count; j++)
       printf("%s{\"name\": \"%s\", \"mean\": %.3f, \"max\": %.3f}", j > 0 ? ", " : "",
@@ -162,8 +161,8 @@ int shipsim_dp_bench_main(int argc, char **argv)
            fail >= 0 ? " (a thruster fails at the start)" : "");
     printf("  footprint_p95_m %.3f (low-frequency %.3f)  heading_p95_deg %.3f (low-frequency %.3f)  "
            "max_excursion_m %.3f  saturated %.1f %%  alarms %u  (%.1f s CPU)\n",
-           r.footprint_p95, r.footprint_lf_p95, r.heading_p95 / DEG, r.heading_lf_p95 / DEG,
-           r.max_excursion,
+           r.footprint_p95, r.footprint_lf_p95, r.heading_p95 / SHIPSIM_DEG,
+           r.heading_lf_p95 / SHIPSIM_DEG, r.max_excursion,
            100.0 * r.saturated_fraction,
            r.alarms_raised, r.wall);
     for (unsigned j = 0; j < r.thruster_count; j++)

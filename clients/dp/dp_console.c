@@ -33,16 +33,14 @@
 #include "shipsim/scalar_math.h"
 #include "shipsim/vector3.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define GATE_GROWTH 0.1     /* m per s since the last accepted fix */
 
 void shipsim_dp_settings_default(shipsim_dp_settings *s)
 {
   s->position_warning = 3.0;
   s->position_alarm = 5.0;
-  s->heading_warning = 3.0 * DEG;
-  s->heading_alarm = 5.0 * DEG;
+  s->heading_warning = 3.0 * SHIPSIM_DEG;
+  s->heading_alarm = 5.0 * SHIPSIM_DEG;
   s->gnss_hold = 1.0;
   s->gyro_hold = 0.5;
   s->sensor_timeout = 3.0;
@@ -52,7 +50,7 @@ void shipsim_dp_settings_default(shipsim_dp_settings *s)
   s->joystick_ramp = 5.0;
   s->wind_filter_time = 2.0;
   s->arrival_distance = 0.2;
-  s->arrival_heading = 0.2 * DEG;
+  s->arrival_heading = 0.2 * SHIPSIM_DEG;
 }
 
 void shipsim_dp_console_init(shipsim_dp_console *c, const shipsim_dp_model *model,
@@ -324,7 +322,7 @@ static void applied_tau(const shipsim_dp_console *c, double tau[3])
       continue;
     const double thrust = shipsim_dp_rpm_to_thrust(t, c->feedback_rpm[j]);
     const double a = t->kind == SHIPSIM_DP_AZIMUTH ? c->feedback_azimuth[j]
-                     : t->kind == SHIPSIM_DP_TUNNEL ? PI / 2.0 : 0.0;
+                     : t->kind == SHIPSIM_DP_TUNNEL ? SHIPSIM_PI / 2.0 : 0.0;
     tau[0] += thrust * cos(a);
     tau[1] += thrust * sin(a);
     tau[2] += thrust * (t->x * sin(a) - t->y * cos(a));

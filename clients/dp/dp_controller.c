@@ -30,9 +30,8 @@
 #include "shipsim/dp_allocation.h"
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
 #define MOVING_SPEED 0.01            /* m/s of the reference */
-#define MOVING_RATE (0.01 * PI / 180.0)  /* rad/s */
+#define MOVING_RATE (0.01 * SHIPSIM_PI / 180.0)  /* rad/s */
 
 
 /* The defaults are the genetic algorithm's choice for the OSV (`shipsim-dp tune --seed 1`,

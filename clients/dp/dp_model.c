@@ -27,10 +27,8 @@
 #include "shipsim/sensors.h"
 #include "shipsim/wind.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define RHO_AIR 1.225
-#define ZONE_HALF_WIDTH (15.0 * DEG)
+#define ZONE_HALF_WIDTH (15.0 * SHIPSIM_DEG)
 #define ZONE_DISTANCE 40.0
 
 static const unsigned dof[3] = {0, 1, 5};
@@ -94,7 +92,7 @@ void shipsim_dp_model_add_zones(shipsim_dp_model *m)
       if (j == i || o->kind != SHIPSIM_DP_AZIMUTH || hypot(o->x - t->x, o->y - t->y) > ZONE_DISTANCE)
         continue;
       /* the jet goes opposite to the thrust: thrust pointing away from the other one */
-      double thrust_dir = atan2(o->y - t->y, o->x - t->x) + PI;
+      double thrust_dir = atan2(o->y - t->y, o->x - t->x) + SHIPSIM_PI;
       t->zones[t->zone_count].from = shipsim_wrap_2pi(thrust_dir - ZONE_HALF_WIDTH);
       t->zones[t->zone_count].to = shipsim_wrap_2pi(thrust_dir + ZONE_HALF_WIDTH);
       t->zones[t->zone_count].protects = (int)j;
@@ -154,9 +152,9 @@ int shipsim_dp_model_from_vessel(const shipsim_vessel_config *v, shipsim_dp_mode
     case SHIPSIM_PROPULSOR_POD:
       t->kind = SHIPSIM_DP_AZIMUTH;
       t->min_thrust = 0.0; /* the DP turns an azimuth rather than reversing it */
-      t->min_azimuth = c->min_azimuth_deg * DEG;
-      t->max_azimuth = c->max_azimuth_deg * DEG;
-      t->max_azimuth_rate = c->max_azimuth_rate_deg_s * DEG;
+      t->min_azimuth = c->min_azimuth_deg * SHIPSIM_DEG;
+      t->max_azimuth = c->max_azimuth_deg * SHIPSIM_DEG;
+      t->max_azimuth_rate = c->max_azimuth_rate_deg_s * SHIPSIM_DEG;
       break;
     case SHIPSIM_PROPULSOR_SHAFT:
       t->kind = SHIPSIM_DP_FIXED;

@@ -35,7 +35,6 @@
 
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
 #define MAX_SUBSTEP 0.02
 
 
@@ -58,7 +57,7 @@ static void invert3(const double m[9], double out[9])
 
 void shipsim_dp_observer_gains_default(shipsim_dp_observer_gains *g)
 {
-  g->wave_frequency = 2.0 * PI / 8.0;
+  g->wave_frequency = 2.0 * SHIPSIM_PI / 8.0;
   g->wave_damping = 0.1;
   g->notch_damping = 1.0;
   g->cutoff_ratio = 1.2;

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
+
 #define MAX_WORDS 8
 
 static int fail(char *error, size_t size, const char *format, ...)
@@ -157,7 +157,7 @@ int shipsim_dp_command_apply(shipsim_dp_console *c, const shipsim_dp_command *cm
     snprintf(why, sizeof why, "joystick %.2f %.2f %.2f", v[0], v[1], v[2]);
     break;
   case SHIPSIM_DP_VERB_SETPOINT:
-    rc = shipsim_dp_console_set_setpoint(c, v[0], v[1], v[2] * DEG, why, sizeof why);
+    rc = shipsim_dp_console_set_setpoint(c, v[0], v[1], v[2] * SHIPSIM_DEG, why, sizeof why);
     if (rc == SHIPSIM_OK)
       snprintf(why, sizeof why, "setpoint %.1f m N, %.1f m E, %.1f deg", v[0], v[1], v[2]);
     break;
@@ -170,7 +170,7 @@ int shipsim_dp_command_apply(shipsim_dp_console *c, const shipsim_dp_command *cm
     break;
   case SHIPSIM_DP_VERB_HEADING:
     rc = shipsim_dp_console_set_setpoint(c, c->reference.target[0], c->reference.target[1],
-                                         v[0] * DEG, why, sizeof why);
+                                         v[0] * SHIPSIM_DEG, why, sizeof why);
     if (rc == SHIPSIM_OK)
       snprintf(why, sizeof why, "heading %.1f deg", v[0]);
     break;
@@ -190,8 +190,8 @@ int shipsim_dp_command_apply(shipsim_dp_console *c, const shipsim_dp_command *cm
     snprintf(why, sizeof why, "position limits %.1f m, %.1f m", v[0], v[1]);
     break;
   case SHIPSIM_DP_VERB_LIMITS_HEADING:
-    c->settings.heading_warning = v[0] * DEG;
-    c->settings.heading_alarm = v[1] * DEG;
+    c->settings.heading_warning = v[0] * SHIPSIM_DEG;
+    c->settings.heading_alarm = v[1] * SHIPSIM_DEG;
     snprintf(why, sizeof why, "heading limits %.1f deg, %.1f deg", v[0], v[1]);
     break;
   case SHIPSIM_DP_VERB_NONE:
@@ -218,13 +218,14 @@ void shipsim_dp_status_json(const shipsim_dp_console *c, char *buffer, size_t si
       "\"setpoint\": [%.3f, %.3f, %.3f], \"deviation_m\": %.3f, \"heading_deviation_deg\": %.3f, "
       "\"tau\": [%.0f, %.0f, %.0f], \"saturated\": %s, \"thrusters\": [",
       c->time, shipsim_dp_mode_name(c->mode), c->observer.eta[0], c->observer.eta[1],
-      fmod(c->observer.eta[2] / DEG + 360.0, 360.0), c->reference.target[0],
-      c->reference.target[1], fmod(c->reference.target[2] / DEG + 360.0, 360.0), distance,
-      heading / DEG, c->tau[0], c->tau[1], c->tau[2], c->allocation.saturated ? "true" : "false");
+      fmod(c->observer.eta[2] / SHIPSIM_DEG + 360.0, 360.0), c->reference.target[0],
+      c->reference.target[1], fmod(c->reference.target[2] / SHIPSIM_DEG + 360.0, 360.0), distance,
+      heading / SHIPSIM_DEG, c->tau[0], c->tau[1], c->tau[2],
+      c->allocation.saturated ? "true" : "false");
   for (unsigned j = 0; j < c->model.thruster_count; j++)
     ADD("%s{\"thrust\": %.0f, \"rpm\": %.1f, \"azimuth_deg\": %.1f, \"in_use\": %s}",
         j > 0 ? ", " : "", c->allocation.thrust[j], c->allocation.rpm[j],
-        c->allocation.azimuth[j] / DEG, c->model.thrusters[j].available ? "true" : "false");
+        c->allocation.azimuth[j] / SHIPSIM_DEG, c->model.thrusters[j].available ? "true" : "false");
   ADD("], \"alarms\": [");
   bool first = true;
   for (unsigned a = 0; a < SHIPSIM_DP_ALARM_COUNT; a++)

@@ -19,8 +19,6 @@
 
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define MAX_SUBSTEP 0.05
 
 
@@ -37,9 +35,9 @@ void shipsim_dp_reference_limits_default(shipsim_dp_reference_limits *l)
   for (int i = 0; i < 3; i++)
     l->zeta[i] = 1.0;
   l->max_speed[0] = l->max_speed[1] = 0.5;
-  l->max_speed[2] = 1.0 * DEG;
+  l->max_speed[2] = 1.0 * SHIPSIM_DEG;
   l->max_acceleration[0] = l->max_acceleration[1] = 0.05;
-  l->max_acceleration[2] = 0.1 * DEG;
+  l->max_acceleration[2] = 0.1 * SHIPSIM_DEG;
 }
 
 void shipsim_dp_reference_reset(shipsim_dp_reference *ref, const double eta[3])

@@ -26,8 +26,6 @@
 #include "shipsim/sensor_random.h"
 #include "shipsim/sensors.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define TICK_NS 20000000LL
 #define CONTROL_TICKS 5
 #define SEA_COMPONENTS 100
@@ -59,16 +57,16 @@ shipsim_dp_sim *shipsim_dp_sim_create(const shipsim_dp_sim_options *o, char *err
   shipsim_diagnostic_clear(&diag);
   shipsim_environment_config env = {
       .wind_speed = o->weather.wind_speed,
-      .wind_direction_deg = o->weather.direction / DEG,
+      .wind_direction_deg = o->weather.direction / SHIPSIM_DEG,
       .gust_spectrum = o->weather.gusts && o->weather.wind_speed > 0.0 ? SHIPSIM_GUST_NORSOK
                                                                        : SHIPSIM_GUST_NONE,
       .current_speed = o->weather.current_speed,
-      .current_direction_deg = fmod(o->weather.direction / DEG + 180.0, 360.0)};
+      .current_direction_deg = fmod(o->weather.direction / SHIPSIM_DEG + 180.0, 360.0)};
   if (o->weather.hs > 0.0) {
     env.sea[0] = (shipsim_sea_system_config){
         .spectrum = SHIPSIM_SPECTRUM_JONSWAP, .hs = o->weather.hs,
         .tp = o->weather.tp > 0.0 ? o->weather.tp : 8.0, .gamma = 3.3,
-        .direction_deg = o->weather.direction / DEG, .components = SEA_COMPONENTS};
+        .direction_deg = o->weather.direction / SHIPSIM_DEG, .components = SEA_COMPONENTS};
     env.sea_count = 1;
   }
   s->environment = shipsim_environment_create(&env, o->seed, &diag);
@@ -132,7 +130,7 @@ static void feed_sensors(shipsim_dp_sim *s, const shipsim_environment_sample *en
   shipsim_sensor_truth truth = {
       .time_ns = s->time_ns, .eta = m->eta, .nu = m->nu, .nu_dot = m->nu_dot,
       .wind_speed = env->wind_speed, .wind_direction = env->wind_direction,
-      .origin_latitude = 60.0 * DEG, .origin_longitude = 5.0 * DEG};
+      .origin_latitude = 60.0 * SHIPSIM_DEG, .origin_longitude = 5.0 * SHIPSIM_DEG};
   shipsim_sensor_suite_step(s->sensors, &truth);
   shipsim_sensor_sample sample;
   while (shipsim_sensor_suite_take(s->sensors, &sample))
@@ -158,7 +156,7 @@ static void control(shipsim_dp_sim *s, const shipsim_vessel_state *st)
     s->console.reference.target[0] = s->console.reference.position[0] = 0.0;
     s->console.reference.target[1] = s->console.reference.position[1] = 0.0;
     s->console.reference.target[2] = s->console.reference.position[2] =
-        remainder(s->options.heading, 2.0 * PI);
+        remainder(s->options.heading, 2.0 * SHIPSIM_PI);
     s->engaged = true;
   }
   if (!s->orders.command)

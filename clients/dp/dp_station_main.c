@@ -35,8 +35,6 @@
 #include "shipsim/topics.h"
 
 #define PROGRAM "shipsim-dp"
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define CONTROL_PERIOD_NS 100000000LL
 #define SERVER_SILENCE_S 1.0
 #define MAX_SCHEDULED 128

@@ -21,7 +21,8 @@
 #include <string.h>
 #include <time.h>
 
-#define PI 3.14159265358979323846
+#include "shipsim/scalar_math.h"
+
 #define SAMPLE_PERIOD 0.1
 #define BAND 0.05
 #define SETTLE_FILTER 5.0
@@ -86,8 +87,8 @@ int shipsim_dp_trial_keeping(const shipsim_dp_sim_options *options, double warmu
     shipsim_dp_sim_total_pose(sim, total);
     radius[count] = hypot(total[0], total[1]);
     radius_lf[count] = hypot(st.eta[0], st.eta[1]);
-    heading[count] = fabs(remainder(total[5] - options->heading, 2.0 * PI));
-    heading_lf[count] = fabs(remainder(st.eta[5] - options->heading, 2.0 * PI));
+    heading[count] = fabs(remainder(total[5] - options->heading, 2.0 * SHIPSIM_PI));
+    heading_lf[count] = fabs(remainder(st.eta[5] - options->heading, 2.0 * SHIPSIM_PI));
     if (radius[count] > out->max_excursion)
       out->max_excursion = radius[count];
     for (unsigned j = 0; j < m->thruster_count; j++) {
@@ -142,12 +143,12 @@ int shipsim_dp_trial_step(const shipsim_dp_sim_options *options, shipsim_dp_step
   int rc = shipsim_dp_sim_run_until(sim, warmup);
   shipsim_dp_console *c = shipsim_dp_sim_console(sim);
   const double psi0 = options->heading;
-  double target[3] = {0.0, 0.0, remainder(psi0, 2.0 * PI)};
+  double target[3] = {0.0, 0.0, remainder(psi0, 2.0 * SHIPSIM_PI)};
   if (kind == SHIPSIM_DP_STEP_POSITION) {
     target[0] = size * cos(psi0);
     target[1] = size * sin(psi0);
   } else {
-    target[2] = remainder(psi0 + size, 2.0 * PI);
+    target[2] = remainder(psi0 + size, 2.0 * SHIPSIM_PI);
   }
   char why[128];
   if (shipsim_dp_console_set_setpoint(c, target[0], target[1], target[2], why, sizeof why) !=
@@ -168,8 +169,8 @@ int shipsim_dp_trial_step(const shipsim_dp_sim_options *options, shipsim_dp_step
       progress = eta[0] * cos(psi0) + eta[1] * sin(psi0);
       error_now = hypot(eta[0] - target[0], eta[1] - target[1]);
     } else {
-      progress = remainder(eta[2] - psi0, 2.0 * PI);
-      error_now = fabs(remainder(eta[2] - target[2], 2.0 * PI));
+      progress = remainder(eta[2] - psi0, 2.0 * SHIPSIM_PI);
+      error_now = fabs(remainder(eta[2] - target[2], 2.0 * SHIPSIM_PI));
     }
     const double fraction = progress / size;
     if (getenv("SHIPSIM_DP_TRACE") != NULL && fmod(t + 1e-9, 5.0) < SAMPLE_PERIOD)

@@ -35,11 +35,10 @@
 #include "dp_commands.h"
 #include "dp_trials.h"
 #include "shipsim/config.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/sensor_random.h"
 
 #define PROGRAM "shipsim-dp tune"
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define GENES 6
 #define MAX_POPULATION 64
 #define CASES 3
@@ -74,10 +73,10 @@ static const weather_case cases[CASES] = {
     {"head: Hs 2.5 m, wind 12 m/s, current 0.5 m/s from 000",
      {.hs = 2.5, .wind_speed = 12.0, .current_speed = 0.5, .direction = 0.0, .gusts = true}, 0.0},
     {"bow quarter: Hs 2.5 m, wind 12 m/s, current 0.5 m/s from 045",
-     {.hs = 2.5, .wind_speed = 12.0, .current_speed = 0.5, .direction = 45.0 * DEG,
+     {.hs = 2.5, .wind_speed = 12.0, .current_speed = 0.5, .direction = 45.0 * SHIPSIM_DEG,
       .gusts = true}, 0.0},
     {"beam current: calm, current 0.3 m/s from 090",
-     {.wind_speed = 0.0, .current_speed = 0.3, .direction = 90.0 * DEG}, 0.0}};
+     {.wind_speed = 0.0, .current_speed = 0.3, .direction = 90.0 * SHIPSIM_DEG}, 0.0}};
 
 static double decode(int g, double x)
 {
@@ -133,13 +132,14 @@ static double evaluate(tuner *t, const double genome[GENES], case_result out[CAS
   char error[256];
   for (int k = 0; k < CASES; k++) {
     shipsim_dp_sim_options o = {.vessel = t->vessel, .weather = cases[k].weather,
-                                .heading = cases[k].heading_deg * DEG, .seed = t->seed + (uint64_t)k,
+                                .heading = cases[k].heading_deg * SHIPSIM_DEG,
+                                .seed = t->seed + (uint64_t)k,
                                 .gains = &gains, .reference = &reference,
                                 .wind_feedforward = true};
     case_result r;
     if (shipsim_dp_trial_step(&o, SHIPSIM_DP_STEP_POSITION, 10.0, WARMUP, t->duration,
                               &r.position, error, sizeof error) != SHIPSIM_OK ||
-        shipsim_dp_trial_step(&o, SHIPSIM_DP_STEP_HEADING, 10.0 * DEG, WARMUP, t->duration,
+        shipsim_dp_trial_step(&o, SHIPSIM_DP_STEP_HEADING, 10.0 * SHIPSIM_DEG, WARMUP, t->duration,
                               &r.heading, error, sizeof error) != SHIPSIM_OK)
       return INFINITY;
     j += (settle_cost(t, r.position.settle_time) + settle_cost(t, r.heading.settle_time)) / 100.0 +
@@ -149,7 +149,7 @@ static double evaluate(tuner *t, const double genome[GENES], case_result out[CAS
   }
   /* robustness: the head case again, keeping station after the largest thruster is lost */
   shipsim_dp_sim_options o = {.vessel = t->vessel, .weather = cases[0].weather,
-                              .heading = cases[0].heading_deg * DEG, .seed = t->seed,
+                              .heading = cases[0].heading_deg * SHIPSIM_DEG, .seed = t->seed,
                               .gains = &gains, .reference = &reference,
                               .wind_feedforward = true};
   shipsim_dp_keeping_result keep;

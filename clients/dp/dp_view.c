@@ -15,8 +15,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
+
 #define PLOT_ROWS 21
 #define PLOT_COLS 43
 #define BAR 20
@@ -48,7 +48,7 @@ void shipsim_dp_view_close(void)
 static void circle(int top, int left, double radius, double scale, char ch)
 {
   for (int k = 0; k < 72; k++) {
-    const double a = 2.0 * PI * k / 72.0;
+    const double a = 2.0 * SHIPSIM_PI * k / 72.0;
     const int row = top + PLOT_ROWS / 2 - (int)lround(radius * cos(a) / scale);
     const int col = left + PLOT_COLS / 2 + (int)lround(2.0 * radius * sin(a) / scale);
     if (row > top && row < top + PLOT_ROWS - 1 && col > left && col < left + PLOT_COLS - 1)
@@ -102,14 +102,15 @@ void shipsim_dp_view_draw(const shipsim_dp_console *c, const shipsim_dp_view_inf
   int r = 2;
   mvprintw(r++, x, "MODE  %-14s authority: %s", shipsim_dp_mode_name(c->mode), info->authority);
   mvprintw(r++, x, "setpoint  N %8.2f  E %8.2f  hdg %6.1f", c->reference.target[0],
-           c->reference.target[1], fmod(c->reference.target[2] / DEG + 360.0, 360.0));
+           c->reference.target[1], fmod(c->reference.target[2] / SHIPSIM_DEG + 360.0, 360.0));
   mvprintw(r++, x, "estimate  N %8.2f  E %8.2f  hdg %6.1f", c->observer.eta[0],
-           c->observer.eta[1], fmod(c->observer.eta[2] / DEG + 360.0, 360.0));
-  mvprintw(r++, x, "deviation %.2f m   heading %+.2f deg", distance, heading / DEG);
+           c->observer.eta[1], fmod(c->observer.eta[2] / SHIPSIM_DEG + 360.0, 360.0));
+  mvprintw(r++, x, "deviation %.2f m   heading %+.2f deg", distance, heading / SHIPSIM_DEG);
   mvprintw(r, x, "hdg dev ");
   bar(r++, x + 8, heading / s->heading_alarm, '#');
   mvprintw(r++, x, "wind %.1f m/s from %.0f deg off the bow%s", c->wind_speed,
-           c->wind_direction / DEG, c->alarm_active[SHIPSIM_DP_ALARM_WIND_LOST] ? " (LOST)" : "");
+           c->wind_direction / SHIPSIM_DEG,
+           c->alarm_active[SHIPSIM_DP_ALARM_WIND_LOST] ? " (LOST)" : "");
   mvprintw(r++, x, "tau demand  %8.0f kN %8.0f kN %9.0f kNm", c->tau[0] / 1e3, c->tau[1] / 1e3,
            c->tau[2] / 1e3);
   mvprintw(r++, x, "tau given   %8.0f kN %8.0f kN %9.0f kNm%s", c->allocation.achieved[0] / 1e3,
@@ -124,8 +125,8 @@ void shipsim_dp_view_draw(const shipsim_dp_console *c, const shipsim_dp_view_inf
     mvprintw(r, x, "%u %-12.12s", j, t->name);
     bar(r, x + 15, demand, '=');
     if (t->kind == SHIPSIM_DP_AZIMUTH)
-      mvprintw(r, x + 15 + 2 * BAR + 3, "%6.1f / %6.1f", c->allocation.azimuth[j] / DEG,
-               c->feedback_azimuth[j] / DEG);
+      mvprintw(r, x + 15 + 2 * BAR + 3, "%6.1f / %6.1f", c->allocation.azimuth[j] / SHIPSIM_DEG,
+               c->feedback_azimuth[j] / SHIPSIM_DEG);
     r++;
     mvprintw(r, x, "  %s", c->feedback_failed[j] ? "FAILED" : (t->available ? "" : "off"));
     bar(r, x + 15, actual, '#');

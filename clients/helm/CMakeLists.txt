@@ -13,7 +13,7 @@ target_link_libraries(shipsim-helm PRIVATE helm_core shipsim_client ${CURSES_LIB
                       ${MATH_LIBRARY} shipsim_warnings)
 
 add_executable(test_helm test_helm.c)
-target_link_libraries(test_helm PRIVATE helm_core PkgConfig::CMOCKA shipsim_warnings)
+target_link_libraries(test_helm PRIVATE helm_core shipsim_math PkgConfig::CMOCKA shipsim_warnings)
 set_target_properties(test_helm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME helm_unit COMMAND test_helm)
 set_tests_properties(helm_unit PROPERTIES LABELS unit)

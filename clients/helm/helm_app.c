@@ -6,9 +6,8 @@
 #include <string.h>
 
 #include "client_dds.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define MPS2KN (3600.0 / 1852.0)
 
 void helm_app_mirror(helm_app *app)
@@ -131,14 +130,15 @@ void helm_app_status_line(const helm_app *app, char *text, size_t size)
   int n = snprintf(text, size,
                    "status t=%.3f hdg=%.1f rot=%+.1f stw=%.2f sog=%.2f cog=%.1f rudder=%+.2f/%+.2f "
                    "mode=%s",
-                   (double)s->sim_time_ns * 1e-9, s->heading / DEG, s->rate_of_turn / DEG * 60.0,
-                   s->speed_through_water * MPS2KN, s->speed_over_ground * MPS2KN,
-                   s->course_over_ground / DEG, s->rudder_count > 0 ? s->rudder_order[0] / DEG : 0.0,
-                   s->rudder_count > 0 ? s->rudder_angle[0] / DEG : 0.0,
+                   (double)s->sim_time_ns * 1e-9, s->heading / SHIPSIM_DEG,
+                   s->rate_of_turn / SHIPSIM_DEG * 60.0, s->speed_through_water * MPS2KN,
+                   s->speed_over_ground * MPS2KN, s->course_over_ground / SHIPSIM_DEG,
+                   s->rudder_count > 0 ? s->rudder_order[0] / SHIPSIM_DEG : 0.0,
+                   s->rudder_count > 0 ? s->rudder_angle[0] / SHIPSIM_DEG : 0.0,
                    (unsigned)s->mode < 3 ? modes[s->mode] : "?");
   if (s->mode == HELM_AUTOPILOT && n > 0 && (size_t)n < size)
-    n += snprintf(text + n, size - (size_t)n, " set=%.1f rot_limit=%.1f", s->heading_order / DEG,
-                  s->rot_limit / DEG * 60.0);
+    n += snprintf(text + n, size - (size_t)n, " set=%.1f rot_limit=%.1f",
+                  s->heading_order / SHIPSIM_DEG, s->rot_limit / SHIPSIM_DEG * 60.0);
   for (unsigned p = 0; p < s->propulsor_count && n > 0 && (size_t)n < size; p++)
     n += snprintf(text + n, size - (size_t)n, " rpm%u=%.1f/%.1f", p, s->rpm_order[p], s->rpm[p]);
   if (n > 0 && (size_t)n < size)

@@ -27,9 +27,6 @@
 #include "helm_app.h"
 #include "helm_link.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
-
 static const char *program = "shipsim-helm";
 
 static void usage(void)

@@ -17,9 +17,6 @@
 
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
-
 void helm_orders_init(helm_orders *o)
 {
   memset(o, 0, sizeof *o);
@@ -153,7 +150,7 @@ int helm_orders_apply(helm_orders *o, const helm_action *a, const helm_vessel *v
 {
   memset(out, 0, sizeof *out);
   helm_orders next = *o;
-  const double max_rudder = v->known && v->max_rudder > 0.0 ? v->max_rudder : 35.0 * DEG;
+  const double max_rudder = v->known && v->max_rudder > 0.0 ? v->max_rudder : 35.0 * SHIPSIM_DEG;
   switch (a->kind) {
   case HELM_RUDDER:
     next.mode = HELM_FOLLOW_UP;
@@ -197,11 +194,12 @@ int helm_orders_apply(helm_orders *o, const helm_action *a, const helm_vessel *v
     if (a->kind == HELM_ROT_LIMIT)
       next.rot_limit = a->value;
     else if (a->kind == HELM_ROT_LIMIT_BY)
-      next.rot_limit = shipsim_clamp(rot + a->value, 1.0 / 60.0 * DEG, 300.0 / 60.0 * DEG);
+      next.rot_limit =
+          shipsim_clamp(rot + a->value, 1.0 / 60.0 * SHIPSIM_DEG, 300.0 / 60.0 * SHIPSIM_DEG);
     else if (a->kind == HELM_RUDDER_LIMIT)
       next.rudder_limit = a->value;
     else
-      next.rudder_limit = shipsim_clamp(rudder + a->value, 1.0 * DEG, max_rudder);
+      next.rudder_limit = shipsim_clamp(rudder + a->value, 1.0 * SHIPSIM_DEG, max_rudder);
     break;
   }
   case HELM_MODE:

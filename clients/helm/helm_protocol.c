@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
+
 #define MAX_WORDS 6
 
 const char helm_protocol_help[] =
@@ -73,7 +73,7 @@ int helm_parse_line(const char *line, helm_action *out, char *error, size_t size
     if (n != 2 || !shipsim_text_number(words[1], -ANY, ANY, &v))
       return shipsim_text_error(error, size, "%s: expected 'rudder DEG'", w);
     out->kind = HELM_RUDDER;
-    out->value = v * DEG;
+    out->value = v * SHIPSIM_DEG;
     return 1;
   }
   if (is(w, "tiller", NULL)) {
@@ -96,11 +96,11 @@ int helm_parse_line(const char *line, helm_action *out, char *error, size_t size
       return shipsim_text_error(error, size, "%s: expected 'heading DEG [ROT_DEG_PER_MIN [RUDDER_LIMIT_DEG]]'",
                  w);
     out->kind = HELM_HEADING;
-    out->value = v * DEG;
+    out->value = v * SHIPSIM_DEG;
     out->has_rot = n > 2;
-    out->rot = rot * DEG / 60.0;
+    out->rot = rot * SHIPSIM_DEG / 60.0;
     out->has_rudder_limit = n > 3;
-    out->rudder_limit = limit * DEG;
+    out->rudder_limit = limit * SHIPSIM_DEG;
     return 1;
   }
   if (is(w, "rot-limit", "rudder-limit")) {
@@ -108,7 +108,7 @@ int helm_parse_line(const char *line, helm_action *out, char *error, size_t size
       return shipsim_text_error(error, size, "%s: expected a number", w);
     const bool rot = is(w, "rot-limit", NULL);
     out->kind = rot ? HELM_ROT_LIMIT : HELM_RUDDER_LIMIT;
-    out->value = rot ? v * DEG / 60.0 : v * DEG;
+    out->value = rot ? v * SHIPSIM_DEG / 60.0 : v * SHIPSIM_DEG;
     return 1;
   }
   if (is(w, "mode", NULL)) {

@@ -19,9 +19,8 @@
 
 #include "client_dds.h"
 #include "helm_app.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define MPS2KN (3600.0 / 1852.0)
 #define NFU_FIRST_HOLD_S 0.6
 #define NFU_REPEAT_HOLD_S 0.15
@@ -117,7 +116,7 @@ static void sideways(screen *s, int direction, bool coarse, double now)
 {
   switch (s->app->orders.mode) {
   case HELM_FOLLOW_UP: {
-    helm_action a = action(HELM_RUDDER_BY, direction * (coarse ? 5.0 : 1.0) * DEG, 0);
+    helm_action a = action(HELM_RUDDER_BY, direction * (coarse ? 5.0 : 1.0) * SHIPSIM_DEG, 0);
     order(s, &a);
     return;
   }
@@ -125,7 +124,7 @@ static void sideways(screen *s, int direction, bool coarse, double now)
     tiller(s, direction, now);
     return;
   case HELM_AUTOPILOT: {
-    helm_action a = action(HELM_HEADING_BY, direction * (coarse ? 10.0 : 1.0) * DEG, 0);
+    helm_action a = action(HELM_HEADING_BY, direction * (coarse ? 10.0 : 1.0) * SHIPSIM_DEG, 0);
     order(s, &a);
     return;
   }
@@ -205,12 +204,12 @@ static void key(screen *s, int k, double now)
     break;
   case '+':
   case '-':
-    a = action(HELM_ROT_LIMIT_BY, (k == '+' ? 5.0 : -5.0) * DEG / 60.0, 0);
+    a = action(HELM_ROT_LIMIT_BY, (k == '+' ? 5.0 : -5.0) * SHIPSIM_DEG / 60.0, 0);
     order(s, &a);
     break;
   case '>':
   case '<':
-    a = action(HELM_RUDDER_LIMIT_BY, (k == '>' ? 5.0 : -5.0) * DEG, 0);
+    a = action(HELM_RUDDER_LIMIT_BY, (k == '>' ? 5.0 : -5.0) * SHIPSIM_DEG, 0);
     order(s, &a);
     break;
   case 'c': take(s); break;
@@ -278,20 +277,21 @@ static void draw(const screen *s)
   if (!st->known) {
     mvprintw(4, 2, "waiting for the state of '%s' ...", w->vessel.id);
   } else {
-    mvprintw(4, 2, "HEADING  %05.1f deg        RATE OF TURN  %+6.1f deg/min", st->heading / DEG,
-             st->rate_of_turn / DEG * 60.0);
+    mvprintw(4, 2, "HEADING  %05.1f deg        RATE OF TURN  %+6.1f deg/min",
+             st->heading / SHIPSIM_DEG, st->rate_of_turn / SHIPSIM_DEG * 60.0);
     mvprintw(5, 2, "SPEED    %5.2f kn through water   %5.2f kn over ground   course %05.1f deg",
              st->speed_through_water * MPS2KN, st->speed_over_ground * MPS2KN,
-             st->course_over_ground / DEG);
+             st->course_over_ground / SHIPSIM_DEG);
     for (unsigned r = 0; r < st->rudder_count; r++)
       mvprintw(7 + (int)r, 2, "RUDDER%u  order %+5.1f deg   actual %+5.1f deg%s", r,
-               st->rudder_order[r] / DEG, st->rudder_angle[r] / DEG,
+               st->rudder_order[r] / SHIPSIM_DEG, st->rudder_angle[r] / SHIPSIM_DEG,
                st->rudder_failed[r] ? "   FAILED" : "");
     int row = 8 + (int)st->rudder_count;
     mvprintw(row++, 2, "STEERING %s", mode_name(st->mode));
     if (st->mode == HELM_AUTOPILOT)
       printw("   set %05.1f deg   ROT limit %.1f deg/min   rudder limit %.0f deg",
-             st->heading_order / DEG, st->rot_limit / DEG * 60.0, st->rudder_limit / DEG);
+             st->heading_order / SHIPSIM_DEG, st->rot_limit / SHIPSIM_DEG * 60.0,
+             st->rudder_limit / SHIPSIM_DEG);
     else if (st->mode == HELM_NON_FOLLOW_UP)
       printw("   tiller %s", st->tiller < 0 ? "PORT" : st->tiller > 0 ? "STARBOARD" : "hold");
     row++;
@@ -306,8 +306,8 @@ static void draw(const screen *s)
     if (w->environment_known)
       mvprintw(row++, 2, "WIND     %4.1f m/s (%4.1f kn) from %03.0f deg     CURRENT %4.2f m/s "
                "(%3.1f kn) setting %03.0f deg",
-               w->wind_speed, w->wind_speed * MPS2KN, w->wind_direction / DEG, w->current_speed,
-               w->current_speed * MPS2KN, w->current_direction / DEG);
+               w->wind_speed, w->wind_speed * MPS2KN, w->wind_direction / SHIPSIM_DEG,
+               w->current_speed, w->current_speed * MPS2KN, w->current_direction / SHIPSIM_DEG);
     row++;
     for (unsigned k = 0; k < w->log_count && row < LINES - 4; k++)
       mvprintw(row++, 2, "%.*s", COLS - 4, w->log[k]);

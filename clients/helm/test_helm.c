@@ -13,16 +13,14 @@
 #include <cmocka.h>
 
 #include "helm.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 static void vessel(helm_vessel *v)
 {
   memset(v, 0, sizeof *v);
   v->known = true;
   v->rudder_count = 1;
-  v->max_rudder = 35 * DEG;
+  v->max_rudder = 35 * SHIPSIM_DEG;
   v->propulsor_count = 2;
   static const int steps[] = {-2, -1, 0, 1, 2, 3};
   static const double rpm[] = {-60, -30, 0, 30, 60, 90};
@@ -41,14 +39,14 @@ static void actuals(helm_actuals *s)
 {
   memset(s, 0, sizeof *s);
   s->known = true;
-  s->heading = 45 * DEG;
+  s->heading = 45 * SHIPSIM_DEG;
   s->rudder_count = 1;
-  s->rudder_order[0] = 7 * DEG;
+  s->rudder_order[0] = 7 * SHIPSIM_DEG;
   s->propulsor_count = 2;
   s->rpm_order[0] = 58.0;
   s->mode = HELM_FOLLOW_UP;
-  s->rot_limit = 0.5 * DEG;
-  s->rudder_limit = 35 * DEG;
+  s->rot_limit = 0.5 * SHIPSIM_DEG;
+  s->rudder_limit = 35 * SHIPSIM_DEG;
 }
 
 static helm_action parse(const char *line)
@@ -64,12 +62,12 @@ static void test_protocol(void **state)
   (void)state;
   helm_action a = parse("rudder -12.5");
   assert_int_equal(a.kind, HELM_RUDDER);
-  assert_true(fabs(a.value + 12.5 * DEG) < 1e-15);
+  assert_true(fabs(a.value + 12.5 * SHIPSIM_DEG) < 1e-15);
   a = parse("  heading 90 30 20   # a comment");
   assert_int_equal(a.kind, HELM_HEADING);
   assert_true(a.has_rot && a.has_rudder_limit);
-  assert_true(fabs(a.rot - 0.5 * DEG) < 1e-15); /* 30 deg/min */
-  assert_true(fabs(a.rudder_limit - 20 * DEG) < 1e-15);
+  assert_true(fabs(a.rot - 0.5 * SHIPSIM_DEG) < 1e-15); /* 30 deg/min */
+  assert_true(fabs(a.rudder_limit - 20 * SHIPSIM_DEG) < 1e-15);
   a = parse("tiller stbd");
   assert_int_equal(a.step, 1);
   a = parse("telegraph -2 0");
@@ -108,33 +106,34 @@ static void test_bumpless_orders(void **state)
   helm_orders_mirror_steering(&o, &s);
   helm_orders_mirror_engine(&o, 0, &v, &s);
   assert_int_equal(o.telegraph[0], 2); /* 58 rpm is nearest 60: step 2 */
-  helm_action a = {.kind = HELM_RUDDER_BY, .value = 1 * DEG, .propulsor = -1};
+  helm_action a = {.kind = HELM_RUDDER_BY, .value = 1 * SHIPSIM_DEG, .propulsor = -1};
   assert_int_equal(helm_orders_apply(&o, &a, &v, &s, &c, error, sizeof error), 0);
   assert_true(c.steering && c.mode == HELM_FOLLOW_UP);
-  assert_true(fabs(c.rudder - 8 * DEG) < 1e-15);
+  assert_true(fabs(c.rudder - 8 * SHIPSIM_DEG) < 1e-15);
   /* key steps stay within the rudder's limits */
-  a.value = 50 * DEG;
+  a.value = 50 * SHIPSIM_DEG;
   assert_int_equal(helm_orders_apply(&o, &a, &v, &s, &c, error, sizeof error), 0);
-  assert_true(fabs(c.rudder - 35 * DEG) < 1e-15);
+  assert_true(fabs(c.rudder - 35 * SHIPSIM_DEG) < 1e-15);
   /* into the autopilot: hold the present heading, the vessel's default limits */
   a = (helm_action){.kind = HELM_MODE, .mode = HELM_AUTOPILOT, .propulsor = -1};
   assert_int_equal(helm_orders_apply(&o, &a, &v, &s, &c, error, sizeof error), 0);
   assert_int_equal(c.mode, HELM_AUTOPILOT);
-  assert_true(fabs(c.heading - 45 * DEG) < 1e-15);
+  assert_true(fabs(c.heading - 45 * SHIPSIM_DEG) < 1e-15);
   assert_true(c.rot_limit == 0.0 && c.rudder_limit == 0.0);
-  a = (helm_action){.kind = HELM_HEADING_BY, .value = -50 * DEG, .propulsor = -1};
+  a = (helm_action){.kind = HELM_HEADING_BY, .value = -50 * SHIPSIM_DEG, .propulsor = -1};
   assert_int_equal(helm_orders_apply(&o, &a, &v, &s, &c, error, sizeof error), 0);
-  assert_true(fabs(c.heading - 355 * DEG) < 1e-12);
-  a = (helm_action){.kind = HELM_ROT_LIMIT_BY, .value = 5 * DEG / 60.0, .propulsor = -1};
+  assert_true(fabs(c.heading - 355 * SHIPSIM_DEG) < 1e-12);
+  a = (helm_action){.kind = HELM_ROT_LIMIT_BY, .value = 5 * SHIPSIM_DEG / 60.0, .propulsor = -1};
   assert_int_equal(helm_orders_apply(&o, &a, &v, &s, &c, error, sizeof error), 0);
-  assert_true(fabs(c.rot_limit - (0.5 * DEG + 5 * DEG / 60.0)) < 1e-15); /* from the in-force */
+  /* from the in-force */
+  assert_true(fabs(c.rot_limit - (0.5 * SHIPSIM_DEG + 5 * SHIPSIM_DEG / 60.0)) < 1e-15);
   /* out of it into follow-up: the rudder order in force */
-  s.rudder_order[0] = -3 * DEG;
+  s.rudder_order[0] = -3 * SHIPSIM_DEG;
   a = (helm_action){.kind = HELM_MODE, .mode = HELM_FOLLOW_UP, .propulsor = -1};
   assert_int_equal(helm_orders_apply(&o, &a, &v, &s, &c, error, sizeof error), 0);
-  assert_true(fabs(c.rudder + 3 * DEG) < 1e-15);
+  assert_true(fabs(c.rudder + 3 * SHIPSIM_DEG) < 1e-15);
   /* rudder steps need follow-up, heading steps the autopilot */
-  a = (helm_action){.kind = HELM_HEADING_BY, .value = 1 * DEG, .propulsor = -1};
+  a = (helm_action){.kind = HELM_HEADING_BY, .value = 1 * SHIPSIM_DEG, .propulsor = -1};
   assert_int_equal(helm_orders_apply(&o, &a, &v, &s, &c, error, sizeof error), -1);
   /* a mode switch needs the state */
   s.known = false;

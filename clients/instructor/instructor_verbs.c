@@ -7,8 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
+
 #define KNOT (1852.0 / 3600.0)
 
 const char instructor_verbs_help[] =
@@ -96,11 +96,11 @@ static int environment(int argc, char **argv, instructor_verb *v, char *error, s
   if (wind) {
     v->set_wind = true;
     v->wind_speed = s;
-    v->wind_direction = d * DEG;
+    v->wind_direction = d * SHIPSIM_DEG;
   } else {
     v->set_current = true;
     v->current_speed = s;
-    v->current_direction = d * DEG;
+    v->current_direction = d * SHIPSIM_DEG;
   }
   return 0;
 }
@@ -120,7 +120,7 @@ static int sea(int argc, char **argv, instructor_verb *v, char *error, size_t si
   if (argc > 4 && !shipsim_text_number(argv[4], 0.0, 86400.0, &ramp))
     return shipsim_text_error(error, size, "%s: RAMP: expected seconds from 0 to 86400, got '%s'", "sea",
                argv[4]);
-  v->sea_direction *= DEG;
+  v->sea_direction *= SHIPSIM_DEG;
   v->action = INSTRUCTOR_SIM_SET_ENVIRONMENT;
   v->set_sea = true;
   v->ramp_time = ramp;
@@ -152,7 +152,7 @@ static int fault(int argc, char **argv, instructor_verb *v, char *error, size_t 
   if (argc > 4 && !shipsim_text_number(argv[4], -1e6, 1e6, &v->fault_value))
     return shipsim_text_error(error, size, "%s: VALUE: expected a number, got '%s'", "fault", argv[4]);
   if (v->fault_kind == 7) /* gyro_drift: given in deg/s, radians on the wire */
-    v->fault_value *= DEG;
+    v->fault_value *= SHIPSIM_DEG;
   v->action = inject ? INSTRUCTOR_SIM_INJECT_FAULT : INSTRUCTOR_SIM_CLEAR_FAULT;
   return 0;
 }

@@ -9,9 +9,7 @@
 #include <cmocka.h>
 
 #include "instructor.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 static int parse(instructor_verb *v, char *error, const char *a, const char *b, const char *c,
                  const char *d, const char *e)
@@ -41,7 +39,7 @@ static void test_verbs(void **state)
   assert_int_equal(parse(&v, error, "wind", "25kn", "300", "20", NULL), 0);
   assert_true(v.set_wind && !v.set_current);
   assert_true(fabs(v.wind_speed - 25 * 1852.0 / 3600.0) < 1e-12);
-  assert_true(fabs(v.wind_direction - 300 * DEG) < 1e-12);
+  assert_true(fabs(v.wind_direction - 300 * SHIPSIM_DEG) < 1e-12);
   assert_true(v.ramp_time == 20.0);
   assert_int_equal(parse(&v, error, "current", "1.5", "90", NULL, NULL), 0);
   assert_true(v.set_current && v.current_speed == 1.5 && v.ramp_time == 0.0);
@@ -52,7 +50,7 @@ static void test_verbs(void **state)
   assert_int_equal(v.fault_kind, 1);
   assert_true(v.fault_value == 0.3);
   assert_int_equal(parse(&v, error, "fault", "inject", "gyro_drift", "1", "0.01"), 0);
-  assert_true(fabs(v.fault_value - 0.01 * DEG) < 1e-15);
+  assert_true(fabs(v.fault_value - 0.01 * SHIPSIM_DEG) < 1e-15);
   assert_int_equal(parse(&v, error, "fault", "clear", "engine_trip", "0", NULL), 0);
   assert_int_equal(v.action, INSTRUCTOR_SIM_CLEAR_FAULT);
   assert_int_equal(parse(&v, error, "grant", "steering", "helm-2", NULL, NULL), 0);

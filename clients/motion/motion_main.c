@@ -42,10 +42,10 @@
 #include "client_options.h"
 #include "client_station.h"
 #include "motion_console.h"
-#include "motion_math.h"
 #include "motion_options.h"
 #include "motion_udp.h"
 #include "motion_view.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
 #define PROGRAM "shipsim-motion"
@@ -372,7 +372,7 @@ static void print_check(const station *s)
 {
   const shipsim_platform_config *c = s->config;
   const shipsim_stewart_geometry *g = &c->geometry;
-  const double deg = 1.0 / SHIPSIM_MOTION_DEG;
+  const double deg = 1.0 / SHIPSIM_DEG;
   printf("%s: platform '%s' (%s) is valid\n", PROGRAM, c->name, s->platform_path);
   printf("  legs %.3f .. %.3f m, %.2f m/s, %.1f m/s^2; at neutral %.4f %.4f %.4f %.4f %.4f %.4f m\n",
          g->min_length, g->max_length, g->max_velocity, g->max_acceleration, c->neutral_lengths[0],

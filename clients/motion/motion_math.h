@@ -13,7 +13,7 @@
 
 #include "shipsim/scalar_math.h"
 
-#define SHIPSIM_MOTION_PI SHIPSIM_PI
+/* The older name of SHIPSIM_DEG, still used by the platform file's reader and checks. */
 #define SHIPSIM_MOTION_DEG SHIPSIM_DEG
 /* Standard gravity, m/s^2 (CGPM 1901; the value every washout paper uses). */
 #define SHIPSIM_MOTION_G 9.80665

@@ -8,7 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "motion_math.h"
+#include "shipsim/scalar_math.h"
 
 #define BAR_WIDTH 36
 /* A leg closer than this to a stop is shown in red (m). */
@@ -123,7 +123,7 @@ void shipsim_motion_view_draw(shipsim_motion_view *v, const shipsim_platform_con
                               const shipsim_motion_output *out,
                               const shipsim_motion_view_info *info)
 {
-  const double deg = 1.0 / SHIPSIM_MOTION_DEG;
+  const double deg = 1.0 / SHIPSIM_DEG;
   char flags[128];
   flag_names(out->limit_flags, flags, sizeof flags);
   erase();

@@ -23,8 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 static bool whole_text_number(const char *text, double *out)
 {
@@ -168,7 +167,7 @@ void script_format_value(const json_t *value, bool degrees, char *buffer, size_t
   case JSON_REAL: {
     double v = json_number_value(value);
     if (degrees) {
-      format_number(v / DEG, number, sizeof number);
+      format_number(v / SHIPSIM_DEG, number, sizeof number);
       snprintf(buffer, size, "%s deg", number);
     } else if (json_is_integer(value)) {
       snprintf(buffer, size, "%lld", (long long)json_integer_value(value));
@@ -193,7 +192,7 @@ void script_format_value(const json_t *value, bool degrees, char *buffer, size_t
 
 static void describe_target(const script_expect *e, char *buffer, size_t size)
 {
-  const double scale = e->degrees ? 1.0 / DEG : 1.0;
+  const double scale = e->degrees ? 1.0 / SHIPSIM_DEG : 1.0;
   const char *unit = e->degrees ? " deg" : "";
   char a[64], b[64];
   format_number(e->a * scale, a, sizeof a);
@@ -250,7 +249,7 @@ bool script_compare(const script_expect *e, const json_t *value, char *seen, siz
   case SCRIPT_NEAR: {
     double difference = v - e->a;
     if (e->degrees)
-      difference = remainder(difference, 2.0 * PI);
+      difference = remainder(difference, 2.0 * SHIPSIM_PI);
     return fabs(difference) <= e->b;
   }
   case SCRIPT_AT_LEAST:

@@ -7,10 +7,10 @@
 #include <string.h>
 
 #include "client_dds.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
-#define PI 3.14159265358979323846
-#define RAD2DEG (180.0 / PI)
+#define RAD2DEG (180.0 / SHIPSIM_PI)
 
 typedef enum writer_index { W_HELM, W_THRUSTERS, W_CONTROL, W_SIMULATION, W_COUNT } writer_index;
 

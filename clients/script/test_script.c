@@ -16,9 +16,7 @@
 #include <cmocka.h>
 
 #include "script.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 /* ---- comparators ------------------------------------------------------------------------- */
 
@@ -112,14 +110,14 @@ static void test_degrees_are_shown_and_wrapped(void **state)
 {
   (void)state;
   char seen[128], target[128];
-  script_expect near = numeric(SCRIPT_NEAR, true, 0.1 * DEG, 0.3 * DEG);
-  assert_true(holds(&near, json_real(359.9 * DEG), seen, target));
+  script_expect near = numeric(SCRIPT_NEAR, true, 0.1 * SHIPSIM_DEG, 0.3 * SHIPSIM_DEG);
+  assert_true(holds(&near, json_real(359.9 * SHIPSIM_DEG), seen, target));
   assert_string_equal(seen, "359.9 deg");
   assert_string_equal(target, "near 0.1 +/- 0.3 deg");
-  assert_false(holds(&near, json_real(359.7 * DEG), seen, target));
+  assert_false(holds(&near, json_real(359.7 * SHIPSIM_DEG), seen, target));
   /* at_least does not wrap */
-  script_expect least = numeric(SCRIPT_AT_LEAST, true, 350.0 * DEG, 0.0);
-  assert_false(holds(&least, json_real(1.0 * DEG), seen, target));
+  script_expect least = numeric(SCRIPT_AT_LEAST, true, 350.0 * SHIPSIM_DEG, 0.0);
+  assert_false(holds(&least, json_real(1.0 * SHIPSIM_DEG), seen, target));
   assert_string_equal(target, "at least 350 deg");
 }
 
@@ -173,7 +171,7 @@ static void test_a_valid_script_is_converted(void **state)
   assert_true(s->timeout_s == SCRIPT_DEFAULT_TIMEOUT_S);
   const script_helm *h = &s->steps[0].u.helm;
   assert_true(h->steering_valid);
-  assert_true(fabs(h->rudder_order - 20.0 * DEG) <= 1e-15);
+  assert_true(fabs(h->rudder_order - 20.0 * SHIPSIM_DEG) <= 1e-15);
   assert_int_equal(h->engine_count, 1);
   assert_true(h->engines[0].use_telegraph);
   assert_int_equal(h->engines[0].telegraph_step, 3);
@@ -182,7 +180,7 @@ static void test_a_valid_script_is_converted(void **state)
   assert_true(s->steps[1].end_ns == 10500000000LL);
   assert_int_equal(s->steps[2].timing, SCRIPT_WITHIN);
   assert_true(s->steps[2].u.expect.degrees);
-  assert_true(fabs(s->steps[2].u.expect.a - 19.99 * DEG) <= 1e-15);
+  assert_true(fabs(s->steps[2].u.expect.a - 19.99 * SHIPSIM_DEG) <= 1e-15);
   assert_int_equal(s->steps[2].u.expect.where_count, 1);
   assert_string_equal(s->steps[2].u.expect.where[0].field, "vessel_id");
   assert_string_equal(s->steps[2].u.expect.where[0].value, "ownship");

@@ -16,10 +16,10 @@
 #include "client_dds.h"
 #include "client_options.h"
 #include "client_station.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
-#define PI 3.14159265358979323846
-#define RAD2DEG (180.0 / PI)
+#define RAD2DEG (180.0 / SHIPSIM_PI)
 #define MPS2KN (3600.0 / 1852.0)
 #define EVENT_LINES 5
 

@@ -21,6 +21,7 @@
 #include <stdbool.h>
 
 #include "shipsim/commands.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/vessel_config.h"
 
 #ifdef __cplusplus
@@ -52,7 +53,7 @@ typedef struct shipsim_autopilot {
 } shipsim_autopilot;
 
 /* Largest rate-of-turn limit a station may set, rad/s (5 deg/s = 300 deg/min). */
-#define SHIPSIM_AUTOPILOT_MAX_ROT_LIMIT (5.0 * 3.14159265358979323846 / 180.0)
+#define SHIPSIM_AUTOPILOT_MAX_ROT_LIMIT (5.0 * SHIPSIM_PI / 180.0)
 
 /*
  * The vessel's defaults: rate-of-turn limit 0.04 sqrt(g / L) rad/s (a turn on a circle

@@ -15,10 +15,9 @@
 #include <string.h>
 
 #include "bridge_internal.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/wind.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define RAMP_PERIOD 0.2
 
 static shipsim_WaveSpectrum spectrum_of(shipsim_wave_spectrum s)
@@ -60,7 +59,7 @@ void shipsim_bridge_publish_environment(shipsim_bridge *b, double now_wall, doub
       continue;
     sea[sea_count++] = (shipsim_SeaSystem){
         .spectrum = spectrum_of(c->spectrum), .hs = c->hs, .tp = c->tp, .gamma = c->gamma,
-        .direction = fmod(c->direction_deg * DEG + 4.0 * PI, 2.0 * PI),
+        .direction = fmod(c->direction_deg * SHIPSIM_DEG + 4.0 * SHIPSIM_PI, 2.0 * SHIPSIM_PI),
         .spreading_s = c->spreading_s, .components = c->components, .seed = c->seed};
   }
   unsigned count = shipsim_environment_wave_count(environment);

@@ -16,6 +16,7 @@
 
 #include "bridge_internal.h"
 #include "shipsim/authority.h"
+#include "shipsim/scalar_math.h"
 
 #define BATCH 16
 
@@ -254,7 +255,7 @@ static shipsim_sea_system_config sea_system_of(const shipsim_SeaSystem *w)
   c.hs = w->hs;
   c.tp = w->tp;
   c.gamma = w->gamma;
-  c.direction_deg = w->direction * 180.0 / 3.14159265358979323846;
+  c.direction_deg = w->direction * 180.0 / SHIPSIM_PI;
   c.spreading_s = w->spreading_s;
   c.components = w->components;
   c.seed = w->seed;

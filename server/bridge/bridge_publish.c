@@ -14,9 +14,7 @@
 #include "shipsim/scalar_math.h"
 #include "shipsim/steering.h"
 
-#define PI 3.14159265358979323846
 #define SHIPSIM_MAX_STATUS_FAULTS 32
-#define DEG (PI / 180.0)
 
 static char *mutable_text(const char *s)
 {
@@ -56,8 +54,8 @@ void shipsim_bridge_publish_descriptions(shipsim_bridge *b)
       const shipsim_rudder_config *rc = &c->rudders[r];
       rudders[r].name = mutable_text(rc->name);
       rudders[r].position = (shipsim_Vector3){rc->position[0], rc->position[1], rc->position[2]};
-      rudders[r].max_angle = rc->max_angle_deg * DEG;
-      rudders[r].max_rate = rc->max_rate_deg_s * DEG;
+      rudders[r].max_angle = rc->max_angle_deg * SHIPSIM_DEG;
+      rudders[r].max_rate = rc->max_rate_deg_s * SHIPSIM_DEG;
     }
     for (unsigned p = 0; p < c->propulsor_count; p++) {
       const shipsim_propulsor_config *pc = &c->propulsors[p];
@@ -73,9 +71,9 @@ void shipsim_bridge_publish_descriptions(shipsim_bridge *b)
       d->min_pitch_ratio = pc->min_pitch_ratio;
       d->max_pitch_ratio = pc->max_pitch_ratio;
       d->max_thrust = bollard_thrust(c, pc);
-      d->min_azimuth = pc->min_azimuth_deg * DEG;
-      d->max_azimuth = pc->max_azimuth_deg * DEG;
-      d->max_azimuth_rate = pc->max_azimuth_rate_deg_s * DEG;
+      d->min_azimuth = pc->min_azimuth_deg * SHIPSIM_DEG;
+      d->max_azimuth = pc->max_azimuth_deg * SHIPSIM_DEG;
+      d->max_azimuth_rate = pc->max_azimuth_rate_deg_s * SHIPSIM_DEG;
       unsigned n = pc->telegraph_count < SHIPSIM_MAX_TELEGRAPH_STEPS ? pc->telegraph_count
                                                                      : SHIPSIM_MAX_TELEGRAPH_STEPS;
       for (unsigned k = 0; k < n; k++) {
@@ -113,7 +111,8 @@ static shipsim_Dof6 dof6(const double x[6])
 void shipsim_bridge_publish_state(shipsim_bridge *b)
 {
   const shipsim_scenario *sc = shipsim_session_scenario(b->session);
-  const double lat0 = sc->origin.latitude_deg * DEG, lon0 = sc->origin.longitude_deg * DEG;
+  const double lat0 = sc->origin.latitude_deg * SHIPSIM_DEG;
+  const double lon0 = sc->origin.longitude_deg * SHIPSIM_DEG;
   for (unsigned i = 0; i < shipsim_session_vessel_count(b->session); i++) {
     shipsim_vessel_motion motion;
     shipsim_session_vessel_motion(b->session, i, &motion);

@@ -35,20 +35,18 @@
 
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define PITCH_RANGE_TIME_S 20.0
 
 /* The rpm target within the engine's torque limit (see the top of the file). */
 static double torque_limited(const shipsim_propulsor_config *p, const shipsim_propulsor_state *s,
                              double target)
 {
-  const double max_torque = p->max_power / (2.0 * PI * p->max_rpm / 60.0);
+  const double max_torque = p->max_power / (2.0 * SHIPSIM_PI * p->max_rpm / 60.0);
   const double sense = s->rpm != 0.0 ? (s->rpm > 0.0 ? 1.0 : -1.0) : (target > 0.0 ? 1.0 : -1.0);
   const double load = s->torque * sense;
   if (!(load > 0.0))
     return target;
-  const double tip = 0.7 * PI * p->diameter / 60.0;   /* m/s per rev/min */
+  const double tip = 0.7 * SHIPSIM_PI * p->diameter / 60.0;   /* m/s per rev/min */
   const double v_a = s->advance_speed, v_r = tip * s->rpm;
   const double square = max_torque / load * (v_a * v_a + v_r * v_r) - v_a * v_a;
   const double allowed = square > 0.0 ? sqrt(square) / tip : 0.0;
@@ -77,9 +75,9 @@ void shipsim_actuators_step(const shipsim_vessel_config *config, shipsim_actuato
     shipsim_rudder_state *s = &state->rudders[i];
     if (s->failed)
       continue;
-    double limit = r->max_angle_deg * DEG;
+    double limit = r->max_angle_deg * SHIPSIM_DEG;
     s->order = shipsim_clamp(s->order, -limit, limit);
-    const double step = r->max_rate_deg_s * DEG * dt;
+    const double step = r->max_rate_deg_s * SHIPSIM_DEG * dt;
     s->angle = shipsim_clamp(shipsim_approach(s->angle, s->order, step), -limit, limit);
   }
   for (unsigned i = 0; i < state->propulsor_count; i++) {
@@ -102,12 +100,12 @@ void shipsim_actuators_step(const shipsim_vessel_config *config, shipsim_actuato
                                 range / PITCH_RANGE_TIME_S * dt);
     }
     if (p->kind == SHIPSIM_PROPULSOR_AZIMUTH || p->kind == SHIPSIM_PROPULSOR_POD) {
-      double max_step = p->max_azimuth_rate_deg_s * DEG * dt;
+      double max_step = p->max_azimuth_rate_deg_s * SHIPSIM_DEG * dt;
       if (full_circle(p)) {
         double diff = shipsim_wrap_pi(s->azimuth_order - s->azimuth);
         s->azimuth = shipsim_wrap_pi(s->azimuth + shipsim_clamp(diff, -max_step, max_step));
       } else {
-        double lo = p->min_azimuth_deg * DEG, hi = p->max_azimuth_deg * DEG;
+        double lo = p->min_azimuth_deg * SHIPSIM_DEG, hi = p->max_azimuth_deg * SHIPSIM_DEG;
         s->azimuth_order = shipsim_clamp(s->azimuth_order, lo, hi);
         s->azimuth =
             shipsim_clamp(shipsim_approach(s->azimuth, s->azimuth_order, max_step), lo, hi);

@@ -32,8 +32,6 @@
 
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define GRAVITY 9.81
 #define NOMOTO_K 1.0          /* K', non-dimensional */
 #define NOMOTO_T 1.0          /* T', non-dimensional */
@@ -45,8 +43,8 @@ static double max_rudder_angle(const shipsim_vessel_config *c)
 {
   double limit = 0.0;
   for (unsigned r = 0; r < c->rudder_count; r++)
-    if (r == 0 || c->rudders[r].max_angle_deg * DEG < limit)
-      limit = c->rudders[r].max_angle_deg * DEG;
+    if (r == 0 || c->rudders[r].max_angle_deg * SHIPSIM_DEG < limit)
+      limit = c->rudders[r].max_angle_deg * SHIPSIM_DEG;
   return limit;
 }
 
@@ -70,23 +68,25 @@ int shipsim_autopilot_check(const shipsim_vessel_config *config,
   if (!isfinite(o->heading))
     return shipsim_refuse(why, SHIPSIM_REFUSAL_NOT_FINITE, "heading_order",
                           "heading_order is not a finite number");
-  if (fabs(o->heading) > 2.0 * PI)
+  if (fabs(o->heading) > 2.0 * SHIPSIM_PI)
     return shipsim_refuse(why, SHIPSIM_REFUSAL_OUT_OF_RANGE, "heading_order",
-                          "heading_order %.4g deg is outside -360 .. 360 deg", o->heading / DEG);
+                          "heading_order %.4g deg is outside -360 .. 360 deg",
+                          o->heading / SHIPSIM_DEG);
   if (!isfinite(o->rot_limit))
     return shipsim_refuse(why, SHIPSIM_REFUSAL_NOT_FINITE, "rot_limit",
                           "rot_limit is not a finite number");
   if (o->rot_limit < 0.0 || o->rot_limit > SHIPSIM_AUTOPILOT_MAX_ROT_LIMIT)
     return shipsim_refuse(why, SHIPSIM_REFUSAL_OUT_OF_RANGE, "rot_limit",
                           "rot_limit %.4g deg/s is outside 0 (default) .. %.4g deg/s",
-                          o->rot_limit / DEG, SHIPSIM_AUTOPILOT_MAX_ROT_LIMIT / DEG);
+                          o->rot_limit / SHIPSIM_DEG,
+                          SHIPSIM_AUTOPILOT_MAX_ROT_LIMIT / SHIPSIM_DEG);
   if (!isfinite(o->rudder_limit))
     return shipsim_refuse(why, SHIPSIM_REFUSAL_NOT_FINITE, "rudder_limit",
                           "rudder_limit is not a finite number");
   if (o->rudder_limit < 0.0 || o->rudder_limit > max_angle + 1e-12)
     return shipsim_refuse(why, SHIPSIM_REFUSAL_OUT_OF_RANGE, "rudder_limit",
                           "rudder_limit %.4g deg is outside 0 (default) .. %.4g deg",
-                          o->rudder_limit / DEG, max_angle / DEG);
+                          o->rudder_limit / SHIPSIM_DEG, max_angle / SHIPSIM_DEG);
   return SHIPSIM_OK;
 }
 

@@ -19,8 +19,6 @@
 #include "shipsim/random.h"
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define DEFAULT_CURRENT_TIME 1800.0
 #define MAX_RAMP_TIME 3600.0
 
@@ -51,7 +49,7 @@ static vector2 polar(double speed, double direction_rad)
 static double direction_of(vector2 v)
 {
   double a = atan2(v.east, v.north);
-  return a < 0.0 ? a + 2.0 * PI : a;
+  return a < 0.0 ? a + 2.0 * SHIPSIM_PI : a;
 }
 
 static vector2 mix(vector2 a, vector2 b, double f)
@@ -130,11 +128,11 @@ shipsim_environment *shipsim_environment_create(const shipsim_environment_config
   }
   free(gusts);
   shipsim_wave_field_destroy(&field);
-  e->wind_from = e->wind_to = polar(config->wind_speed, config->wind_direction_deg * DEG);
+  e->wind_from = e->wind_to = polar(config->wind_speed, config->wind_direction_deg * SHIPSIM_DEG);
   e->current_from = e->current_to =
-      polar(config->current_speed, config->current_direction_deg * DEG);
+      polar(config->current_speed, config->current_direction_deg * SHIPSIM_DEG);
   e->variation_from[0] = e->variation_to[0] = config->current_speed_variation;
-  e->variation_from[1] = e->variation_to[1] = config->current_direction_variation_deg * DEG;
+  e->variation_from[1] = e->variation_to[1] = config->current_direction_variation_deg * SHIPSIM_DEG;
   shipsim__current_variation_init(&e->current, e->settings.current_variation_time,
                                   shipsim_random_derive(seed, SHIPSIM__TAG_CURRENT));
   e->settled = true;
@@ -256,10 +254,10 @@ int shipsim_environment_change(shipsim_environment *e, const shipsim_environment
   e->current_from = mix(e->current_from, e->current_to, f);
   for (int i = 0; i < 2; i++)
     e->variation_from[i] += f * (e->variation_to[i] - e->variation_from[i]);
-  e->wind_to = polar(target->wind_speed, target->wind_direction_deg * DEG);
-  e->current_to = polar(target->current_speed, target->current_direction_deg * DEG);
+  e->wind_to = polar(target->wind_speed, target->wind_direction_deg * SHIPSIM_DEG);
+  e->current_to = polar(target->current_speed, target->current_direction_deg * SHIPSIM_DEG);
   e->variation_to[0] = target->current_speed_variation;
-  e->variation_to[1] = target->current_direction_variation_deg * DEG;
+  e->variation_to[1] = target->current_direction_variation_deg * SHIPSIM_DEG;
   if (next.current_variation_time != e->settings.current_variation_time)
     shipsim__current_variation_init(&e->current, next.current_variation_time,
                                     shipsim_random_derive(e->seed, SHIPSIM__TAG_CURRENT));

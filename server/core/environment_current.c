@@ -15,8 +15,7 @@
 
 #include "environment_internal.h"
 #include "shipsim/random.h"
-
-#define PI 3.14159265358979323846
+#include "shipsim/scalar_math.h"
 
 void shipsim__current_variation_init(shipsim__current_variation *v, double time_constant,
                                      uint64_t seed)
@@ -33,7 +32,7 @@ void shipsim__current_variation_init(shipsim__current_variation *v, double time_
       v->omega[which][j] = exp(log_low + (j + shipsim_random_uniform(&random)) * step);
       v->amplitude[which][j] = atan(b * time_constant) - atan(a * time_constant);
       total += v->amplitude[which][j];
-      v->phase[which][j] = 2.0 * PI * shipsim_random_uniform(&random);
+      v->phase[which][j] = 2.0 * SHIPSIM_PI * shipsim_random_uniform(&random);
     }
     for (int j = 0; j < SHIPSIM__CURRENT_HARMONICS; j++)
       v->amplitude[which][j] = sqrt(2.0 * v->amplitude[which][j] / total);

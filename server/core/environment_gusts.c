@@ -16,9 +16,9 @@
 
 #include "environment_internal.h"
 #include "shipsim/random.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/wind.h"
 
-#define PI 3.14159265358979323846
 #define LOW_HZ (1.0 / 3600.0)
 #define HIGH_HZ 1.0
 #define SIMPSON_INTERVALS 8
@@ -47,12 +47,12 @@ shipsim_wave_component *shipsim__gust_components(shipsim_gust_spectrum kind, dou
   const double log_low = log(LOW_HZ), step = (log(HIGH_HZ) - log_low) / count;
   for (unsigned i = 0; i < count; i++) {
     const double a = log_low + i * step;
-    c[i].omega = 2.0 * PI * exp(a + shipsim_random_uniform(&random) * step);
+    c[i].omega = 2.0 * SHIPSIM_PI * exp(a + shipsim_random_uniform(&random) * step);
     c[i].amplitude = kind == SHIPSIM_GUST_NONE || !(mean_speed > 0.0)
                          ? 0.0
                          : sqrt(2.0 * bin_energy(kind, mean_speed, a, a + step));
   }
   for (unsigned i = 0; i < count; i++)
-    c[i].phase = 2.0 * PI * shipsim_random_uniform(&random);
+    c[i].phase = 2.0 * SHIPSIM_PI * shipsim_random_uniform(&random);
   return c;
 }

@@ -22,9 +22,6 @@
 #include "session_internal.h"
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
-
 static const char *const kind_names[SHIPSIM_FAULT_KIND_COUNT] = {
     "rudder_jam",  "steering_pump", "engine_trip", "thruster_failure",
     "gnss_dropout", "gnss_freeze",  "gnss_jump",   "gyro_drift",
@@ -116,7 +113,7 @@ static void describe(const shipsim_session *s, unsigned vessel, const shipsim_fa
   switch (f->kind) {
   case SHIPSIM_FAULT_RUDDER_JAM:
     snprintf(text, size, "rudder %u (%s) of %s jammed at %.1f deg", f->target, name,
-             f->vessel_id, st.actuators.rudders[f->target].angle / DEG);
+             f->vessel_id, st.actuators.rudders[f->target].angle / SHIPSIM_DEG);
     return;
   case SHIPSIM_FAULT_STEERING_PUMP:
     snprintf(text, size, "steering-gear pump of rudder %u (%s) of %s lost: the rudder moves "
@@ -252,10 +249,10 @@ void shipsim__faults_tick(shipsim_session *s, unsigned vessel, double dt)
     if (jammed[r]) {
       rs->failed = true;
     } else if (pump[r] > 0.0) {
-      const double limit = c->rudders[r].max_angle_deg * DEG;
+      const double limit = c->rudders[r].max_angle_deg * SHIPSIM_DEG;
       rs->failed = true;
       rs->angle = shipsim_approach(rs->angle, shipsim_clamp(rs->order, -limit, limit),
-                           pump[r] * c->rudders[r].max_rate_deg_s * DEG * dt);
+                           pump[r] * c->rudders[r].max_rate_deg_s * SHIPSIM_DEG * dt);
     }
   }
   for (unsigned p = 0; p < st.actuators.propulsor_count; p++) {

@@ -55,8 +55,7 @@
 #include "model_common.h"
 #include "shipsim/propulsion.h"
 #include "shipsim/rigid_body.h"
-
-#define PI 3.14159265358979323846
+#include "shipsim/scalar_math.h"
 
 typedef struct mmg_model {
   const shipsim_vessel_config *config;
@@ -168,7 +167,7 @@ static void rudders(const mmg_model *m, const shipsim_force_input *in, double sp
       const shipsim_propulsor_config *pc = &config->propulsors[rc->propulsor];
       const double d = pc->diameter;
       u_p = flow->u_p[rc->propulsor];
-      slip = 8.0 * fmax(out->propulsor_thrust[rc->propulsor], 0.0) / (rho * PI * d * d);
+      slip = 8.0 * fmax(out->propulsor_thrust[rc->propulsor], 0.0) / (rho * SHIPSIM_PI * d * d);
       eta = d / c->rudder_span;
     }
     const double ahead = fmax(u_p, 0.0);

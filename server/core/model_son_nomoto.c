@@ -56,8 +56,7 @@
 #include "model_common.h"
 #include "shipsim/propulsion.h"
 #include "shipsim/rigid_body.h"
-
-#define PI 3.14159265358979323846
+#include "shipsim/scalar_math.h"
 
 typedef struct son_nomoto_model {
   const shipsim_vessel_config *config;
@@ -186,7 +185,7 @@ static void forces_at_cg(const son_nomoto_model *m, const shipsim_force_input *i
   /* Rudder inflow (dimensional), continued through zero inflow and astern thrust. */
   const double d = prop->diameter;
   const double ahead = fmax(u_p, 0.0);
-  const double slip = 8.0 * c->kappa * fmax(*thrust, 0.0) / (rho * PI * d * d);
+  const double slip = 8.0 * c->kappa * fmax(*thrust, 0.0) / (rho * SHIPSIM_PI * d * d);
   const double u_r = c->epsilon * (sqrt(ahead * ahead + slip) + fmin(u_p, 0.0));
   const double v_r = c->gamma * v + c->c_rr * rl + c->c_rrrr * rl * rl * rl / (ud * ud) +
                      c->c_rrrv * rl * rl * v / (ud * ud);

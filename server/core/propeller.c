@@ -34,11 +34,12 @@
 
 #include <math.h>
 
-#define PI 3.14159265358979323846
-#define RAMP (10.0 * PI / 180.0)        /* width of the blend, rad of beta */
-#define LARGEST_J 1.6                   /* beta_0 when K_T(J) has no root up to here */
+#include "shipsim/scalar_math.h"
+
+#define RAMP (10.0 * SHIPSIM_PI / 180.0) /* width of the blend, rad of beta */
+#define LARGEST_J 1.6                    /* beta_0 when K_T(J) has no root up to here */
 #define IDEAL_TO_REAL_EFFICIENCY 0.7
-#define TIP_FACTOR (0.7 * PI)           /* V_tangential at 0.7 R = 0.7 pi n D */
+#define TIP_FACTOR (0.7 * SHIPSIM_PI)    /* V_tangential at 0.7 R = 0.7 pi n D */
 
 static double polynomial(const double c[3], double x)
 {
@@ -70,9 +71,9 @@ static double published_weight(double beta, double beta_0)
   if (beta >= 0.0 && beta <= beta_0)
     return 1.0;
   if (beta < 0.0 && beta > -RAMP)
-    return 0.5 * (1.0 + cos(PI * beta / RAMP));
+    return 0.5 * (1.0 + cos(SHIPSIM_PI * beta / RAMP));
   if (beta > beta_0 && beta < beta_0 + RAMP)
-    return 0.5 * (1.0 + cos(PI * (beta - beta_0) / RAMP));
+    return 0.5 * (1.0 + cos(SHIPSIM_PI * (beta - beta_0) / RAMP));
   return 0.0;
 }
 
@@ -94,12 +95,12 @@ static void four_quadrant(const shipsim_propulsor_config *c, double rho, double 
   const double beta_0 = atan(zero_thrust_advance(c->kt) / TIP_FACTOR);
   const double w = published_weight(beta, beta_0);
   const bool torque_curve = has_torque_curve(c);
-  const double bollard_factor = PI / 8.0 * TIP_FACTOR * TIP_FACTOR; /* K = C* this at J=0 */
+  const double bollard_factor = SHIPSIM_PI / 8.0 * TIP_FACTOR * TIP_FACTOR; /* K = C* this at J=0 */
 
   double ct = 0.0, cq = 0.0;
   if (w > 0.0) {
     const double j = TIP_FACTOR * tan(beta);
-    const double to_star = 8.0 / (PI * (j * j + TIP_FACTOR * TIP_FACTOR));
+    const double to_star = 8.0 / (SHIPSIM_PI * (j * j + TIP_FACTOR * TIP_FACTOR));
     ct = w * to_star * polynomial(c->kt, j);
     if (torque_curve)
       cq = w * to_star * polynomial(c->kq, j);
@@ -115,8 +116,8 @@ static void four_quadrant(const shipsim_propulsor_config *c, double rho, double 
     else
       cq = s_t * cq_s;
   }
-  *thrust = ct * PI / 8.0 * rho * vr2 * d * d;
-  *torque = cq * PI / 8.0 * rho * vr2 * d * d * d;
+  *thrust = ct * SHIPSIM_PI / 8.0 * rho * vr2 * d * d;
+  *torque = cq * SHIPSIM_PI / 8.0 * rho * vr2 * d * d * d;
 }
 
 static void continued_curve(const shipsim_propulsor_config *c, double rho, double n,
@@ -131,11 +132,11 @@ static void continued_curve(const shipsim_propulsor_config *c, double rho, doubl
                               c->kq[2] * va * fabs(va) / (d * d));
     return;
   }
-  const double disc_area = PI * d * d / 4.0;
+  const double disc_area = SHIPSIM_PI * d * d / 4.0;
   const double ua = fabs(va), t = fabs(*thrust);
   const double induced = 0.5 * (-ua + sqrt(ua * ua + 2.0 * t / (rho * disc_area)));
   const double power = t * (ua + induced) / IDEAL_TO_REAL_EFFICIENCY;
-  *torque = fabs(n) > 1e-9 ? copysign(power / (2.0 * PI * fabs(n)), n) : 0.0;
+  *torque = fabs(n) > 1e-9 ? copysign(power / (2.0 * SHIPSIM_PI * fabs(n)), n) : 0.0;
 }
 
 void shipsim_propeller_open_water(const shipsim_propulsor_config *config, double rho,

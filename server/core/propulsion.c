@@ -38,10 +38,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "shipsim/scalar_math.h"
 #include "shipsim/vector3.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 void shipsim_propulsor_axis(const shipsim_propulsor_config *config, double azimuth,
                             double axis[3])
@@ -115,7 +113,7 @@ static void tunnel_load(const shipsim_propulsor_config *config, double rho, doub
   const double d = config->diameter;
   const double d4 = d * d * d * d;
   const double bollard = rho * d4 * config->kt[0] * n * n;
-  const double jet = sqrt(bollard / (rho * PI * d * d / 4.0));
+  const double jet = sqrt(bollard / (rho * SHIPSIM_PI * d * d / 4.0));
   const double factor = jet > 1e-9 ? shipsim_tunnel_thrust_factor(surge / jet) : 1.0;
   shipsim_propulsor_config plain = *config;
   plain.kt[2] = 0.0;
@@ -144,7 +142,7 @@ void shipsim_propulsor_load_compute(const shipsim_propulsor_config *config,
     shipsim_propeller_open_water(config, rho, n, u_a, state->pitch_ratio, &thrust, &torque);
   out->thrust = thrust;
   out->torque = torque;
-  out->power = fabs(torque * 2.0 * PI * n);
+  out->power = fabs(torque * 2.0 * SHIPSIM_PI * n);
   out->advance_speed = u_a;
 
   const double effective = config->kind == SHIPSIM_PROPULSOR_TUNNEL
@@ -163,8 +161,9 @@ void shipsim_rudder_force(const shipsim_rudder_config *config, double angle, dou
   double u_r = v[0];
   if (slipstream_thrust > 0.0 && propeller_diameter > 0.0 && u_r > -0.5) {
     const double u = u_r > 0.0 ? u_r : 0.0;
-    const double u_inf = sqrt(u * u + 8.0 * slipstream_thrust /
-                                          (rho * PI * propeller_diameter * propeller_diameter));
+    const double u_inf =
+        sqrt(u * u + 8.0 * slipstream_thrust /
+                         (rho * SHIPSIM_PI * propeller_diameter * propeller_diameter));
     u_r = u + 0.5 * (u_inf - u);
   }
   const double v_r = v[1];

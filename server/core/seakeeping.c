@@ -27,11 +27,11 @@
 
 #include "seakeeping_internal.h"
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/wind.h"
 
-#define PI 3.14159265358979323846
 #define DEFAULT_ROLL_DAMPING_RATIO 0.05
-#define REFRESH_HEADING (1.0 * PI / 180.0)
+#define REFRESH_HEADING (1.0 * SHIPSIM_PI / 180.0)
 #define REFRESH_VELOCITY 0.2
 
 typedef struct cached_component {
@@ -158,7 +158,8 @@ static void refresh(shipsim_seakeeping *sk, const shipsim_environment *env, doub
 static bool stale(const shipsim_seakeeping *sk, uint64_t revision, double heading,
                   double v_north, double v_east)
 {
-  return revision != sk->revision || fabs(remainder(heading - sk->heading, 2.0 * PI)) > REFRESH_HEADING ||
+  return revision != sk->revision ||
+         fabs(remainder(heading - sk->heading, 2.0 * SHIPSIM_PI)) > REFRESH_HEADING ||
          hypot(v_north - sk->v_north, v_east - sk->v_east) > REFRESH_VELOCITY;
 }
 

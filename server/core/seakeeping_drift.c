@@ -25,8 +25,8 @@
 #include <string.h>
 
 #include "seakeeping_internal.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
 #define PANELS 40
 
 static double bessel_i1(double x)
@@ -68,7 +68,7 @@ double shipsim__reflection(double kt)
   if (kt > 20.0)
     return 1.0;
   const double i1 = bessel_i1(kt), k1 = bessel_k1(kt);
-  const double transmitted = k1 * k1 / (PI * PI * i1 * i1 + k1 * k1);
+  const double transmitted = k1 * k1 / (SHIPSIM_PI * SHIPSIM_PI * i1 * i1 + k1 * k1);
   return 1.0 - transmitted;
 }
 
@@ -84,7 +84,7 @@ void shipsim__hull_drift_shape(shipsim__hull *h, double waterplane_coefficient)
     y[i] = 0.5 * h->beam * (1.0 - pow(fabs(s), p));
   }
   for (int k = 0; k < SHIPSIM__DRIFT_HEADINGS; k++) {
-    const double chi = (-180.0 + 5.0 * k) * PI / 180.0;
+    const double chi = (-180.0 + 5.0 * k) * SHIPSIM_PI / 180.0;
     const double kx = cos(chi), ky = sin(chi);
     double fx = 0.0, fy = 0.0, fn = 0.0;
     for (int side = -1; side <= 1; side += 2) {
@@ -116,7 +116,7 @@ void shipsim__hull_drift_shape(shipsim__hull *h, double waterplane_coefficient)
 
 void shipsim__drift_shape_at(const shipsim__hull *h, double chi, double shape[3])
 {
-  double deg = remainder(chi, 2.0 * PI) * 180.0 / PI;   /* -180 .. 180 */
+  double deg = remainder(chi, 2.0 * SHIPSIM_PI) * 180.0 / SHIPSIM_PI;   /* -180 .. 180 */
   double position = (deg + 180.0) / 5.0;
   int k = (int)floor(position);
   if (k < 0)

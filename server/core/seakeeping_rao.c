@@ -28,6 +28,7 @@
 #include <math.h>
 
 #include "seakeeping_internal.h"
+#include "shipsim/scalar_math.h"
 
 /* Index i and weight w so that x = (1 - w) x_i + w x_{i+1} (clamped to the ends). */
 static void bracket(const double *x, unsigned n, double v, unsigned *i, double *w)
@@ -63,7 +64,7 @@ void shipsim__rao_response(const shipsim_motion_rao *t, double omega, double k, 
   const unsigned nf = t->frequency_count;
   if (!(omega > 0.0) || omega > t->frequency[nf - 1])
     return;
-  chi = remainder(chi, 2.0 * 3.14159265358979323846);
+  chi = remainder(chi, 2.0 * SHIPSIM_PI);
   const bool port = chi < 0.0;
   const double side = fabs(chi);
 

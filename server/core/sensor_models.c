@@ -34,7 +34,6 @@
 #include "shipsim/scalar_math.h"
 #include "shipsim/vector3.h"
 
-#define PI 3.14159265358979323846
 #define GNSS_SATELLITES 12u
 #define GNSS_HDOP 0.8
 #define GNSS_DIFFERENTIAL_AGE_S 2.0

@@ -9,7 +9,7 @@
 
 #include <math.h>
 
-#define PI 3.14159265358979323846
+#include "shipsim/scalar_math.h"
 
 void shipsim_sensor_rng_seed(shipsim_sensor_rng *rng, uint64_t seed)
 {
@@ -37,9 +37,9 @@ double shipsim_sensor_rng_gaussian(shipsim_sensor_rng *rng)
   double u1 = 1.0 - shipsim_sensor_rng_uniform(rng); /* (0, 1] */
   double u2 = shipsim_sensor_rng_uniform(rng);
   double r = sqrt(-2.0 * log(u1));
-  rng->spare = r * sin(2.0 * PI * u2);
+  rng->spare = r * sin(2.0 * SHIPSIM_PI * u2);
   rng->has_spare = true;
-  return r * cos(2.0 * PI * u2);
+  return r * cos(2.0 * SHIPSIM_PI * u2);
 }
 
 uint64_t shipsim_sensor_rng_derive(uint64_t base, uint64_t a, uint64_t b, uint64_t c)

@@ -15,9 +15,8 @@
 #include <string.h>
 
 #include "sensors_internal.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define OUTBOX 64
 #define MAX_RATE_HZ 100.0
 #define MAX_LATENCY_S 2.0
@@ -76,16 +75,16 @@ void shipsim_sensors_config_defaults(shipsim_sensors_config *out,
   shipsim_sensor_config *y = &out->sensors[SHIPSIM_SENSOR_GYRO][0];
   snprintf(y->id, sizeof y->id, "gyro1");
   y->rate_hz = 10.0;
-  y->noise = 0.05 * DEG;
-  y->rate_noise = 0.01 * DEG;
-  y->bias = 0.05 * DEG;
+  y->noise = 0.05 * SHIPSIM_DEG;
+  y->rate_noise = 0.01 * SHIPSIM_DEG;
+  y->bias = 0.05 * SHIPSIM_DEG;
   y->bias_time_s = 1800.0;
   y->nominal_quality = SHIPSIM_QUALITY_NORMAL;
 
   shipsim_sensor_config *m = &out->sensors[SHIPSIM_SENSOR_MRU][0];
   snprintf(m->id, sizeof m->id, "mru1");
   m->rate_hz = 25.0;
-  m->noise = 0.02 * DEG;
+  m->noise = 0.02 * SHIPSIM_DEG;
   m->rate_noise = 0.05;
   m->nominal_quality = SHIPSIM_QUALITY_NORMAL;
 
@@ -95,7 +94,7 @@ void shipsim_sensors_config_defaults(shipsim_sensors_config *out,
   w->position[2] = mast_z - 2.0;
   w->rate_hz = 2.0;
   w->noise = 0.2;
-  w->rate_noise = 2.0 * DEG;
+  w->rate_noise = 2.0 * SHIPSIM_DEG;
   w->nominal_quality = SHIPSIM_QUALITY_NORMAL;
 }
 
@@ -273,7 +272,7 @@ int shipsim_sensor_suite_set_fault(shipsim_sensor_suite *suite, shipsim_sensor_k
   s->fault_value = value;
   s->fault_since_ns = time_ns;
   if (fault == SHIPSIM_SENSOR_FAULT_DRIFT || fault == SHIPSIM_SENSOR_FAULT_JUMP)
-    s->fault_direction = 2.0 * PI * shipsim_sensor_rng_uniform(&s->rng);
+    s->fault_direction = 2.0 * SHIPSIM_PI * shipsim_sensor_rng_uniform(&s->rng);
   return SHIPSIM_OK;
 }
 

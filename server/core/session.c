@@ -26,15 +26,12 @@
 #include "shipsim/rigid_body.h"
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
-
 static void set_initial_state(shipsim_session *s, unsigned i)
 {
   const shipsim_scenario_vessel *sv = &s->scenario->vessels[i];
   const shipsim_initial_state *init = &sv->initial;
   shipsim_vessel *v = s->vessels[i];
-  const double heading = shipsim_wrap_2pi(init->heading_deg * DEG);
+  const double heading = shipsim_wrap_2pi(init->heading_deg * SHIPSIM_DEG);
   const double eta[6] = {init->north, init->east, 0.0, 0.0, 0.0, heading};
   /* initial.speed is through the water: over ground the current comes on top. */
   shipsim_environment_sample env;
@@ -45,8 +42,8 @@ static void set_initial_state(shipsim_session *s, unsigned i)
   shipsim_actuator_state a;
   shipsim_actuators_init(sv->config, &a);
   for (unsigned r = 0; r < a.rudder_count; r++) {
-    a.rudders[r].angle = init->rudder_deg * DEG;
-    a.rudders[r].order = init->rudder_deg * DEG;
+    a.rudders[r].angle = init->rudder_deg * SHIPSIM_DEG;
+    a.rudders[r].order = init->rudder_deg * SHIPSIM_DEG;
   }
   for (unsigned p = 0; p < a.propulsor_count; p++) {
     double rpm = 0.0, pitch = 0.0;
@@ -209,7 +206,7 @@ static void apply_timeline_event(shipsim_session *s, const shipsim_timeline_even
     order.station_id = SESSION_TIMELINE_STATION;
     order.steering_valid = e->set_rudder;
     order.steering_mode = SHIPSIM_STEERING_FOLLOW_UP;
-    order.rudder_order = e->rudder_deg * DEG;
+    order.rudder_order = e->rudder_deg * SHIPSIM_DEG;
     int index = shipsim_session_find_vessel(s, order.vessel_id);
     if (e->set_telegraph && index >= 0) {
       const shipsim_vessel_config *c = shipsim_vessel_config_of(s->vessels[index]);
@@ -496,9 +493,10 @@ int shipsim_session_apply_thrusters(shipsim_session *s, const shipsim_thruster_o
       goto refused;
     snprintf(field, sizeof field, "propulsors[%u].azimuth", k);
     bool azimuthing = p->kind == SHIPSIM_PROPULSOR_AZIMUTH || p->kind == SHIPSIM_PROPULSOR_POD;
-    double lo = azimuthing && !full_circle(p) ? p->min_azimuth_deg * DEG : -2.0 * PI;
-    double hi = azimuthing && !full_circle(p) ? p->max_azimuth_deg * DEG : 2.0 * PI;
-    if (check_number(po->azimuth, lo, hi, field, "deg", 180.0 / PI, r) != SHIPSIM_OK)
+    const bool limited = azimuthing && !full_circle(p);
+    double lo = limited ? p->min_azimuth_deg * SHIPSIM_DEG : -2.0 * SHIPSIM_PI;
+    double hi = limited ? p->max_azimuth_deg * SHIPSIM_DEG : 2.0 * SHIPSIM_PI;
+    if (check_number(po->azimuth, lo, hi, field, "deg", 180.0 / SHIPSIM_PI, r) != SHIPSIM_OK)
       goto refused;
   }
   for (unsigned k = 0; k < o->propulsor_count; k++) {

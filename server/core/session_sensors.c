@@ -10,9 +10,7 @@
 #include <string.h>
 
 #include "session_internal.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 void shipsim__session_sensors_destroy(shipsim_session *s)
 {
@@ -118,8 +116,8 @@ void shipsim__session_sensors_step(shipsim_session *s)
     shipsim_sensor_truth truth = {
         .time_ns = s->time_ns, .eta = m->eta, .nu = m->nu, .nu_dot = m->nu_dot,
         .wind_speed = env->wind_speed, .wind_direction = env->wind_direction,
-        .origin_latitude = s->scenario->origin.latitude_deg * DEG,
-        .origin_longitude = s->scenario->origin.longitude_deg * DEG};
+        .origin_latitude = s->scenario->origin.latitude_deg * SHIPSIM_DEG,
+        .origin_longitude = s->scenario->origin.longitude_deg * SHIPSIM_DEG};
     shipsim_sensor_suite_step(s->sensors[i], &truth);
   }
 }

@@ -19,10 +19,8 @@
 #include <stdio.h>
 
 #include "session_internal.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/steering.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 static shipsim_autopilot_settings ordered_settings(const shipsim_helm_order *o)
 {
@@ -47,7 +45,8 @@ int shipsim__steering_check(const shipsim_vessel_config *c, const shipsim_helm_o
     if (o->rudder_order < -limit || o->rudder_order > limit)
       return shipsim_refuse(why, SHIPSIM_REFUSAL_OUT_OF_RANGE, "rudder_order",
                             "rudder_order %.4g deg is outside %.4g .. %.4g deg",
-                            o->rudder_order / DEG, -limit / DEG, limit / DEG);
+                            o->rudder_order / SHIPSIM_DEG, -limit / SHIPSIM_DEG,
+                            limit / SHIPSIM_DEG);
     return SHIPSIM_OK;
   }
   case SHIPSIM_STEERING_NON_FOLLOW_UP:
@@ -92,7 +91,7 @@ void shipsim__steering_apply(shipsim_session *s, unsigned vessel, const shipsim_
     shipsim_autopilot_disengage(&steering->autopilot);
     for (unsigned k = 0; k < c->rudder_count; k++)
       shipsim_vessel_set_rudder_order(v, k, o->rudder_order);
-    snprintf(text, size, "rudder order %.1f deg", o->rudder_order / DEG);
+    snprintf(text, size, "rudder order %.1f deg", o->rudder_order / SHIPSIM_DEG);
     return;
   case SHIPSIM_STEERING_NON_FOLLOW_UP:
     shipsim_autopilot_disengage(&steering->autopilot);
@@ -106,8 +105,8 @@ void shipsim__steering_apply(shipsim_session *s, unsigned vessel, const shipsim_
     const shipsim_autopilot_input in = autopilot_input(&st);
     shipsim_autopilot_engage(&steering->autopilot, c, &resolved, &in);
     snprintf(text, size, "autopilot heading %.1f deg, rate of turn limit %.2f deg/s, rudder "
-             "limit %.1f deg", resolved.heading / DEG, resolved.rot_limit / DEG,
-             resolved.rudder_limit / DEG);
+             "limit %.1f deg", resolved.heading / SHIPSIM_DEG, resolved.rot_limit / SHIPSIM_DEG,
+             resolved.rudder_limit / SHIPSIM_DEG);
     return;
   }
   }
@@ -126,7 +125,7 @@ void shipsim__steering_tick(shipsim_session *s, unsigned vessel, double dt)
     /* The order runs ahead of the rudder at the gear's rate while the tiller is held and
      * stops where the rudder is when it is let go. */
     for (unsigned r = 0; r < st.actuators.rudder_count; r++) {
-      double step = c->rudders[r].max_rate_deg_s * DEG * dt;
+      double step = c->rudders[r].max_rate_deg_s * SHIPSIM_DEG * dt;
       double order = st.actuators.rudders[r].angle + steering->nfu_tiller * step;
       shipsim_vessel_set_rudder_order(v, r, order);
     }

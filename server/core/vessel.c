@@ -36,7 +36,6 @@
 #include "shipsim/rigid_body.h"
 #include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
 #define STATE_SIZE 12
 
 struct shipsim_vessel {
@@ -211,7 +210,7 @@ static void refresh_outputs(shipsim_vessel *v)
       p->thrust = forces.propulsor_thrust[k];
       p->torque = forces.propulsor_torque[k];
       p->advance_speed = forces.propulsor_advance_speed[k];
-      p->power = fabs(forces.propulsor_torque[k] * 2.0 * PI * p->rpm / 60.0);
+      p->power = fabs(forces.propulsor_torque[k] * 2.0 * SHIPSIM_PI * p->rpm / 60.0);
     }
   }
 }
@@ -262,7 +261,7 @@ void shipsim_vessel_set_rudder_order(shipsim_vessel *vessel, unsigned rudder, do
 {
   if (rudder >= vessel->actuators.rudder_count || !isfinite(angle))
     return;
-  double limit = vessel->config->rudders[rudder].max_angle_deg * PI / 180.0;
+  double limit = vessel->config->rudders[rudder].max_angle_deg * SHIPSIM_PI / 180.0;
   vessel->actuators.rudders[rudder].order = angle < -limit ? -limit : (angle > limit ? limit : angle);
 }
 

@@ -34,8 +34,6 @@
 #include "shipsim/scalar_math.h"
 #include "shipsim/waves.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define BAND_GRID 4000
 #define SPREAD_GRID 2049
 #define SIMPSON_INTERVALS 16
@@ -137,12 +135,12 @@ typedef struct spread_table {
 
 static void spread_table_build(spread_table *t, double s)
 {
-  const double step = 2.0 * PI / (SPREAD_GRID - 1);
-  t->theta[0] = -PI;
+  const double step = 2.0 * SHIPSIM_PI / (SPREAD_GRID - 1);
+  t->theta[0] = -SHIPSIM_PI;
   t->cdf[0] = 0.0;
-  double previous = shipsim_wave_spreading(s, -PI);
+  double previous = shipsim_wave_spreading(s, -SHIPSIM_PI);
   for (int i = 1; i < SPREAD_GRID; i++) {
-    t->theta[i] = -PI + i * step;
+    t->theta[i] = -SHIPSIM_PI + i * step;
     const double value = shipsim_wave_spreading(s, t->theta[i]);
     t->cdf[i] = t->cdf[i - 1] + 0.5 * (value + previous) * step;
     previous = value;
@@ -172,15 +170,15 @@ static int realise(const shipsim_sea_system_config *sea, double depth, shipsim_w
 {
   shipsim_random random;
   shipsim_random_seed(&random, sea->seed);
-  const double towards = shipsim_wrap_2pi(sea->direction_deg * DEG + PI);
+  const double towards = shipsim_wrap_2pi(sea->direction_deg * SHIPSIM_DEG + SHIPSIM_PI);
   const unsigned n = sea->components;
 
   if (sea->spectrum == SHIPSIM_SPECTRUM_REGULAR) {
     out[0].amplitude = 0.5 * sea->hs;
-    out[0].omega = 2.0 * PI / sea->tp;
+    out[0].omega = 2.0 * SHIPSIM_PI / sea->tp;
     out[0].wavenumber = shipsim_wave_number(out[0].omega, depth);
     out[0].direction = towards;
-    out[0].phase = 2.0 * PI * shipsim_random_uniform(&random);
+    out[0].phase = 2.0 * SHIPSIM_PI * shipsim_random_uniform(&random);
     return SHIPSIM_OK;
   }
 
@@ -205,7 +203,7 @@ static int realise(const shipsim_sea_system_config *sea, double depth, shipsim_w
   const double scale = sqrt(sea->hs * sea->hs / 16.0 / energy);
   for (unsigned i = 0; i < n; i++) {
     out[i].amplitude *= scale;
-    out[i].phase = 2.0 * PI * shipsim_random_uniform(&random);
+    out[i].phase = 2.0 * SHIPSIM_PI * shipsim_random_uniform(&random);
     out[i].direction = towards;
   }
   if (sea->spreading_s > 0.0) {

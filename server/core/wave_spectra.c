@@ -7,10 +7,10 @@
 #include <math.h>
 
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/waves.h"
 #include "waves_internal.h"
 
-#define PI 3.14159265358979323846
 #define PHILLIPS_ALPHA 0.0081   /* Pierson & Moskowitz (1964) */
 
 const char *shipsim_wave_spectrum_name(shipsim_wave_spectrum spectrum)
@@ -29,7 +29,7 @@ const char *shipsim_wave_spectrum_name(shipsim_wave_spectrum spectrum)
 double shipsim_wave_peak_frequency(const shipsim_sea_system_config *sea)
 {
   if (sea->tp > 0.0)
-    return 2.0 * PI / sea->tp;
+    return 2.0 * SHIPSIM_PI / sea->tp;
   if (sea->spectrum != SHIPSIM_SPECTRUM_PIERSON_MOSKOWITZ || !(sea->hs > 0.0))
     return 0.0;
   /* Fully developed: (5/16) Hs^2 wp^4 = alpha g^2. */
@@ -77,9 +77,9 @@ double shipsim_wave_spreading(double s, double theta)
 {
   if (!(s > 0.0))
     return 0.0;
-  theta = remainder(theta, 2.0 * PI);
+  theta = remainder(theta, 2.0 * SHIPSIM_PI);
   /* Gamma(s+1) / Gamma(s+1/2) through lgamma: no overflow for large s. */
-  const double norm = exp(lgamma(s + 1.0) - lgamma(s + 0.5)) / (2.0 * sqrt(PI));
+  const double norm = exp(lgamma(s + 1.0) - lgamma(s + 0.5)) / (2.0 * sqrt(SHIPSIM_PI));
   const double c = cos(0.5 * theta);
   return norm * pow(c * c, s);
 }

@@ -18,9 +18,8 @@
 #include <math.h>
 
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 #include "waves_internal.h"
-
-#define PI 3.14159265358979323846
 
 typedef struct peak {
   double hs, tp, gamma, n, m;
@@ -75,7 +74,7 @@ static void split(double hs, double tp, peak *wind, peak *swell)
     swell->hs = sqrt(1.0 - r * r) * hs;
     wind->tp = tp;
     swell->tp = tf + 2.0;
-    wind->gamma = steep_gamma * pow(2.0 * PI / g * wind->hs / (tp * tp), 0.857);
+    wind->gamma = steep_gamma * pow(2.0 * SHIPSIM_PI / g * wind->hs / (tp * tp), 0.857);
     swell->gamma = 1.0;
     wind->n = swell->n = n;
     wind->m = swell->m = 4.0;
@@ -94,7 +93,8 @@ static void split(double hs, double tp, peak *wind, peak *swell)
                        (16.0 * s4 * pow(0.4, wind->n)),
                    1.0 / (wind->n - 1.0));
     wind->gamma = 1.0;
-    swell->gamma = steep_gamma * pow(2.0 * PI / g * hs / (tf * tf), 0.857) * (1.0 + 6.0 * eps);
+    swell->gamma =
+        steep_gamma * pow(2.0 * SHIPSIM_PI / g * hs / (tf * tf), 0.857) * (1.0 + 6.0 * eps);
   }
 }
 
@@ -104,7 +104,7 @@ double shipsim__torsethaugen(double hs, double tp, double omega)
     return 0.0;
   peak wind, swell;
   split(hs, tp, &wind, &swell);
-  const double f = omega / (2.0 * PI);
-  const double s = (peak_density(&wind, f) + peak_density(&swell, f)) / (2.0 * PI);
+  const double f = omega / (2.0 * SHIPSIM_PI);
+  const double s = (peak_density(&wind, f) + peak_density(&swell, f)) / (2.0 * SHIPSIM_PI);
   return isfinite(s) && s > 0.0 ? s : 0.0;
 }

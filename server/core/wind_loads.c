@@ -5,9 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "shipsim/scalar_math.h"
 #include "shipsim/wind.h"
-
-#define PI 3.14159265358979323846
 
 /* Blendermann (1994) per type: CD_t, CD_l,AF(0) (bow), CD_l,AF(pi) (stern), delta, kappa.
  * Table as in MSS blendermann94.m; the drilling vessel's ranges are taken at mid-range. */
@@ -48,10 +47,10 @@ void shipsim_wind_coefficients(const shipsim_wind_config *c, double gamma,
                                double coefficients[4])
 {
   const blendermann_row *row = &table[c->type];
-  gamma = remainder(gamma, 2.0 * PI);
+  gamma = remainder(gamma, 2.0 * SHIPSIM_PI);
   const double side = gamma < 0.0 ? -1.0 : 1.0;   /* the formulas hold for 0..pi */
   const double g = fabs(gamma);
-  const double cd_l_af = g <= 0.5 * PI ? row->cd_l_bow : row->cd_l_stern;
+  const double cd_l_af = g <= 0.5 * SHIPSIM_PI ? row->cd_l_bow : row->cd_l_stern;
   const double cd_l = cd_l_af * c->frontal_area / c->lateral_area;
   const double s2 = sin(2.0 * g);
   const double den = 1.0 - 0.5 * row->delta * (1.0 - cd_l / row->cd_t) * s2 * s2;
@@ -60,7 +59,8 @@ void shipsim_wind_coefficients(const shipsim_wind_config *c, double gamma,
   coefficients[0] = -cd_l_af * cos(g) / den;
   coefficients[1] = side * cy;
   coefficients[2] = side * row->kappa * (c->lateral_centroid[1] / mean_height) * cy;
-  coefficients[3] = side * (c->lateral_centroid[0] / c->length_overall - 0.18 * (g - 0.5 * PI)) * cy;
+  coefficients[3] =
+      side * (c->lateral_centroid[0] / c->length_overall - 0.18 * (g - 0.5 * SHIPSIM_PI)) * cy;
 }
 
 void shipsim_wind_load(const shipsim_wind_config *c, double speed, double direction,

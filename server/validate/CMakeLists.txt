@@ -24,7 +24,7 @@ target_link_libraries(shipsim-validate PRIVATE shipsim_validate shipsim_validate
 # shipsim_analysis: record statistics and spectra (pure C), also used by the unit tests.
 add_library(shipsim_analysis STATIC spectral_analysis.c)
 target_include_directories(shipsim_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shipsim_analysis PUBLIC ${MATH_LIBRARY} PRIVATE shipsim_warnings)
+target_link_libraries(shipsim_analysis PUBLIC ${MATH_LIBRARY} PRIVATE shipsim_math shipsim_warnings)
 
 # The seakeeping subcommand as a library (the program's dispatch table names its function).
 add_library(shipsim_validate_seakeeping STATIC

@@ -12,11 +12,10 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "shipsim/scalar_math.h"
 #include "shipsim/waves.h"
 #include "spectral_analysis.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define SEGMENT_SECONDS 2048.0
 
 static size_t segment_of(const shipsim_seakeeping_records *r)
@@ -78,9 +77,10 @@ void shipsim_seakeeping_print_table(FILE *out, const char *vessel_name,
   fprintf(out, "  %-8s %10.3f m %10.3f m %12.2f s\n", "heave", f->heave_sig, f->heave_max,
           f->heave_period);
   fprintf(out, "  %-8s %8.3f deg %8.3f deg %12.2f s   (mean heel %.2f deg)\n", "roll",
-          f->roll_sig / DEG, f->roll_max / DEG, f->roll_period, f->roll_mean / DEG);
-  fprintf(out, "  %-8s %8.3f deg %8.3f deg %12.2f s\n", "pitch", f->pitch_sig / DEG,
-          f->pitch_max / DEG, f->pitch_period);
+          f->roll_sig / SHIPSIM_DEG, f->roll_max / SHIPSIM_DEG, f->roll_period,
+          f->roll_mean / SHIPSIM_DEG);
+  fprintf(out, "  %-8s %8.3f deg %8.3f deg %12.2f s\n", "pitch", f->pitch_sig / SHIPSIM_DEG,
+          f->pitch_max / SHIPSIM_DEG, f->pitch_period);
   fprintf(out, "  acceleration at [%.1f, %.1f, %.1f] m: significant x %.3f y %.3f z %.3f m/s^2, "
           "largest z %.3f m/s^2\n", c->point[0], c->point[1], c->point[2], f->accel_sig[0],
           f->accel_sig[1], f->accel_sig[2], f->accel_max[2]);
@@ -114,12 +114,12 @@ int shipsim_seakeeping_print_json(FILE *out, const char *vessel_name,
   json_object_set_new(o, "tp_s", json_real(f->tp));
   json_object_set_new(o, "tp_encounter_s", json_real(f->tp_encounter));
   json_object_set_new(o, "heave_sig_m", json_real(f->heave_sig));
-  json_object_set_new(o, "roll_sig_deg", json_real(f->roll_sig / DEG));
-  json_object_set_new(o, "pitch_sig_deg", json_real(f->pitch_sig / DEG));
+  json_object_set_new(o, "roll_sig_deg", json_real(f->roll_sig / SHIPSIM_DEG));
+  json_object_set_new(o, "pitch_sig_deg", json_real(f->pitch_sig / SHIPSIM_DEG));
   json_object_set_new(o, "heave_max_m", json_real(f->heave_max));
-  json_object_set_new(o, "roll_max_deg", json_real(f->roll_max / DEG));
-  json_object_set_new(o, "pitch_max_deg", json_real(f->pitch_max / DEG));
-  json_object_set_new(o, "roll_mean_deg", json_real(f->roll_mean / DEG));
+  json_object_set_new(o, "roll_max_deg", json_real(f->roll_max / SHIPSIM_DEG));
+  json_object_set_new(o, "pitch_max_deg", json_real(f->pitch_max / SHIPSIM_DEG));
+  json_object_set_new(o, "roll_mean_deg", json_real(f->roll_mean / SHIPSIM_DEG));
   json_object_set_new(o, "heave_peak_period_s", json_real(f->heave_period));
   json_object_set_new(o, "roll_peak_period_s", json_real(f->roll_period));
   json_object_set_new(o, "pitch_peak_period_s", json_real(f->pitch_period));
@@ -161,7 +161,7 @@ int shipsim_seakeeping_plot(const char *path, const char *title,
 {
   static const int shown[4] = {SHIPSIM_RECORD_PROBE, SHIPSIM_RECORD_HEAVE, SHIPSIM_RECORD_ROLL,
                                SHIPSIM_RECORD_PITCH};
-  static const double scale[4] = {1.0, 1.0, 180.0 / PI, 180.0 / PI};
+  static const double scale[4] = {1.0, 1.0, 180.0 / SHIPSIM_PI, 180.0 / SHIPSIM_PI};
   char series_name[512] = "", spectra_name[512] = "";
   FILE *series = temporary(series_name, sizeof series_name);
   FILE *spectra = temporary(spectra_name, sizeof spectra_name);

@@ -15,11 +15,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shipsim/scalar_math.h"
 #include "shipsim/session.h"
 #include "shipsim/vector3.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define WARM_UP 60.0
 #define SURGE_PERIOD 60.0     /* s, the carriage's spring along the track */
 #define COURSE_PERIOD 10.0    /* s, across the track and in heading: stiff, like a tank's
@@ -69,13 +68,13 @@ static void carriage(const shipsim_vessel *v, const double f0[6], const double m
 {
   shipsim_vessel_state st;
   shipsim_vessel_get_state(v, &st);
-  const double w = 2.0 * PI / SURGE_PERIOD, wc = 2.0 * PI / COURSE_PERIOD;
+  const double w = 2.0 * SHIPSIM_PI / SURGE_PERIOD, wc = 2.0 * SHIPSIM_PI / COURSE_PERIOD;
   const double c = cos(st.eta[5]), s = sin(st.eta[5]);
   /* Position errors of the carriage point (U t, 0) in body axes; rate errors likewise. */
   const double en = speed * t - st.eta[0], ee = -st.eta[1];
   const double ex = c * en + s * ee, ey = -s * en + c * ee;
   const double ev_x = speed * c - st.nu[0], ev_y = -speed * s - st.nu[1];
-  const double epsi = -remainder(st.eta[5], 2.0 * PI), er = -st.nu[5];
+  const double epsi = -remainder(st.eta[5], 2.0 * SHIPSIM_PI), er = -st.nu[5];
   memset(force, 0, 6 * sizeof force[0]);
   force[0] = f0[0] + mass[0] * (w * w * ex + 2.0 * w * ev_x);
   force[1] = f0[1] + mass[7] * (wc * wc * ey + 2.0 * wc * ev_y);
@@ -167,7 +166,7 @@ int shipsim_seakeeping_run(const shipsim_seakeeping_case *c, shipsim_seakeeping_
       now,
       shipsim_environment_wave_elevation(environment, out->probe[0], out->probe[1], now),
       m.wave.elevation, m.eta[2], m.eta[3], m.eta[4], a[0], a[1], a[2],
-      m.loads.drift[0], m.loads.drift[1], remainder(m.eta[5], 2.0 * PI),
+      m.loads.drift[0], m.loads.drift[1], remainder(m.eta[5], 2.0 * SHIPSIM_PI),
       m.low_frequency.eta[1],
     };
     for (int k = 0; k < SHIPSIM_RECORD_COUNT; k++)

@@ -12,7 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
+#include "shipsim/scalar_math.h"
+
 #define PEAK_SMOOTHING 0.06   /* half-width of each box pass, in ln(omega) */
 
 static void fft(double *data, size_t n)
@@ -31,7 +32,7 @@ static void fft(double *data, size_t n)
     }
   }
   for (size_t length = 2; length <= n; length <<= 1) {
-    const double angle = -2.0 * PI / (double)length;
+    const double angle = -2.0 * SHIPSIM_PI / (double)length;
     for (size_t start = 0; start < n; start += length) {
       for (size_t k = 0; k < length / 2; k++) {
         const double wr = cos(angle * (double)k), wi = sin(angle * (double)k);
@@ -71,7 +72,7 @@ int shipsim_spectrum_welch(const double *x, size_t n, double dt, size_t segment,
   }
   double window_power = 0.0;
   for (size_t i = 0; i < length; i++) {
-    const double s = sin(PI * (double)i / (double)length);
+    const double s = sin(SHIPSIM_PI * (double)i / (double)length);
     window[i] = s * s;
     window_power += window[i] * window[i];
   }
@@ -85,12 +86,12 @@ int shipsim_spectrum_welch(const double *x, size_t n, double dt, size_t segment,
     for (size_t k = 0; k < out->count; k++) {
       const double power = buffer[2 * k] * buffer[2 * k] + buffer[2 * k + 1] * buffer[2 * k + 1];
       const double one_sided = (k == 0 || k == length / 2) ? 1.0 : 2.0;
-      out->density[k] += one_sided * dt * power / (2.0 * PI * window_power);
+      out->density[k] += one_sided * dt * power / (2.0 * SHIPSIM_PI * window_power);
     }
   }
   for (size_t k = 0; k < out->count; k++)
     out->density[k] /= (double)segments;
-  out->d_omega = 2.0 * PI / ((double)length * dt);
+  out->d_omega = 2.0 * SHIPSIM_PI / ((double)length * dt);
   free(buffer);
   free(window);
   return 0;
@@ -158,7 +159,7 @@ double shipsim_spectrum_peak_period(const shipsim_spectrum_estimate *s)
   free(prefix);
   if (!(peak > 0.0))
     return 0.0;
-  return 2.0 * PI / (position * s->d_omega);
+  return 2.0 * SHIPSIM_PI / (position * s->d_omega);
 }
 
 void shipsim_record_analyse(const double *x, size_t n, double dt, size_t segment,
@@ -192,6 +193,6 @@ void shipsim_record_analyse(const double *x, size_t n, double dt, size_t segment
     m2 += w * w * s.density[k] * s.d_omega;
   }
   if (m2 > 0.0)
-    out->zero_crossing_period = 2.0 * PI * sqrt(m0 / m2);
+    out->zero_crossing_period = 2.0 * SHIPSIM_PI * sqrt(m0 / m2);
   shipsim_spectrum_free(&s);
 }

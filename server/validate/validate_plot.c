@@ -16,9 +16,8 @@
 #include <sys/wait.h>
 
 #include "validate.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define PLOT_POINTS 4000   /* at most this many points per curve */
 
 static void write_data(FILE *g, const validate_result *r)
@@ -30,8 +29,8 @@ static void write_data(FILE *g, const validate_result *r)
     double along, across;
     validate_track(r, x, &along, &across);
     fprintf(g, "%.4f %.4f %.2f %.3f %.3f %.4f %.3f %.3f\n", across / r->length,
-            along / r->length, x->time, validate_heading_change(r, x) / DEG, x->helm / DEG, x->u,
-            x->rpm, x->thrust / 1000.0);
+            along / r->length, x->time, validate_heading_change(r, x) / SHIPSIM_DEG,
+            x->helm / SHIPSIM_DEG, x->u, x->rpm, x->thrust / 1000.0);
   }
   fprintf(g, "EOD\n");
   fprintf(g, "$spiral << EOD\n");

@@ -28,13 +28,12 @@
 #include <sys/stat.h>
 
 #include "shipsim/config.h"
+#include "shipsim/scalar_math.h"
 
 #ifndef SHIPSIM_SOURCE_CONFIG_DIR
 #define SHIPSIM_SOURCE_CONFIG_DIR "config"
 #endif
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define BISECTION_STEPS 60
 #define MAX_SEARCH_SPEED 30.0        /* m/s */
 #define APPROACH_LENGTHS 10.0
@@ -457,7 +456,7 @@ static validate_sample record(validate_ship *s, validate_result *result)
   shipsim_vessel_state st;
   current_state(s, &st);
   double d = st.eta[5] - s->last_yaw;
-  d -= 2.0 * PI * floor((d + PI) / (2.0 * PI));
+  d -= 2.0 * SHIPSIM_PI * floor((d + SHIPSIM_PI) / (2.0 * SHIPSIM_PI));
   s->heading += d;
   s->last_yaw = st.eta[5];
   validate_sample sample = {.time = s->time, .north = st.eta[0], .east = st.eta[1],
@@ -664,8 +663,8 @@ int validate_write_csv(const validate_result *result, const char *path, validate
   for (size_t i = 0; i < result->series.count; i++) {
     const validate_sample *x = &result->series.samples[i];
     fprintf(f, "%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.3f,%.1f,%.1f\n", x->time,
-            x->north, x->east, x->heading / DEG, x->u, x->v, x->r / DEG, x->roll / DEG,
-            x->helm / DEG, x->rpm, x->thrust, x->power);
+            x->north, x->east, x->heading / SHIPSIM_DEG, x->u, x->v, x->r / SHIPSIM_DEG,
+            x->roll / SHIPSIM_DEG, x->helm / SHIPSIM_DEG, x->rpm, x->thrust, x->power);
   }
   if (fclose(f) != 0) {
     validate_fail(error, 1, "cannot write %s", path);

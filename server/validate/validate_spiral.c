@@ -16,9 +16,8 @@
 #include <stdio.h>
 
 #include "validate.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define HOLD_LENGTHS 10.0
 #define MEAN_LENGTHS 2.0
 
@@ -49,7 +48,7 @@ int validate_spiral(const validate_options *o, validate_result *r, validate_erro
   const double mean_from = hold - MEAN_LENGTHS * r->length / r->speed;
   for (unsigned k = 0; k < steps && k < VALIDATE_MAX_SPIRAL_POINTS; k++) {
     const double angle = r->side * ladder[k];
-    validate_ship_helm(ship, angle * DEG);
+    validate_ship_helm(ship, angle * SHIPSIM_DEG);
     const double start = validate_last(r)->time;
     double sum = 0.0;
     unsigned count = 0;

@@ -22,9 +22,8 @@
 #include <string.h>
 
 #include "validate.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define TURN_MAX_LENGTHS 3000.0   /* give up after this many ship lengths of time */
 
 /* Interpolate a quantity at the tick where the heading change passes `target`. */
@@ -76,7 +75,8 @@ static int turn_tick(validate_ship *ship, validate_result *r, turn_progress *t,
 static void at_heading(const validate_result *r, double degrees, const turn_progress *t,
                        crossing *c)
 {
-  check_crossing(r, degrees * DEG, t->previous_change, t->change, t->previous_path, t->path, c);
+  check_crossing(r, degrees * SHIPSIM_DEG, t->previous_change, t->change, t->previous_path,
+                 t->path, c);
 }
 
 static double helm_angle(const validate_options *o, double standard, validate_ship *ship)
@@ -95,18 +95,18 @@ int validate_turning(const validate_options *o, validate_result *r, validate_err
     return -1;
   int result = -1;
   r->rudder_deg = helm_angle(o, 35.0, ship);
-  validate_ship_helm(ship, r->side * r->rudder_deg * DEG);
+  validate_ship_helm(ship, r->side * r->rudder_deg * SHIPSIM_DEG);
 
   crossing at90 = {0}, at180 = {0};
   turn_progress turn = {0};
   const double limit_time = TURN_MAX_LENGTHS * r->length / r->speed;
   double t_360 = NAN;
-  while (validate_last(r)->time < limit_time && turn.change < 720.0 * DEG) {
+  while (validate_last(r)->time < limit_time && turn.change < 720.0 * SHIPSIM_DEG) {
     if (turn_tick(ship, r, &turn, error) != 0)
       goto out;
     at_heading(r, 90.0, &turn, &at90);
     at_heading(r, 180.0, &turn, &at180);
-    if (!isfinite(t_360) && turn.change >= 360.0 * DEG)
+    if (!isfinite(t_360) && turn.change >= 360.0 * SHIPSIM_DEG)
       t_360 = validate_last(r)->time;
   }
   if (at90.found) {
@@ -119,7 +119,7 @@ int validate_turning(const validate_options *o, validate_result *r, validate_err
     r->t180_s = at180.time;
   }
   /* Steady turn: the mean of U and |r| over the last circle (from 360 to 720 deg). */
-  if (isfinite(t_360) && turn.change >= 720.0 * DEG) {
+  if (isfinite(t_360) && turn.change >= 720.0 * SHIPSIM_DEG) {
     double sum_speed = 0.0, sum_rate = 0.0;
     size_t count = 0;
     for (size_t i = 0; i < r->series.count; i++) {
@@ -149,7 +149,7 @@ int validate_initial_turning(const validate_options *o, validate_result *r,
     return -1;
   int result = -1;
   r->rudder_deg = helm_angle(o, 10.0, ship);
-  validate_ship_helm(ship, r->side * r->rudder_deg * DEG);
+  validate_ship_helm(ship, r->side * r->rudder_deg * SHIPSIM_DEG);
   crossing at10 = {0};
   turn_progress turn = {0};
   const double limit_time = 50.0 * r->length / r->speed;

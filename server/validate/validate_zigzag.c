@@ -13,9 +13,8 @@
 #include <stdio.h>
 
 #include "validate.h"
+#include "shipsim/scalar_math.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define REVERSALS 4
 #define ZIGZAG_MAX_LENGTHS 400.0
 
@@ -31,7 +30,7 @@ int validate_zigzag(const validate_options *o, validate_result *r, validate_erro
     validate_fail(error, 2, "a zigzag needs rudder and heading angles > 0");
     goto out;
   }
-  const double delta = r->rudder_deg * DEG, psi = r->heading_deg * DEG;
+  const double delta = r->rudder_deg * SHIPSIM_DEG, psi = r->heading_deg * SHIPSIM_DEG;
   int direction = r->side;              /* where the helm is now, +1 starboard */
   int reversals = 0;
   double extreme[REVERSALS + 1] = {0};  /* largest excursion after reversal k (k >= 1) */
@@ -57,11 +56,11 @@ int validate_zigzag(const validate_options *o, validate_result *r, validate_erro
     }
   }
   if (reversals >= 2)
-    r->overshoot1_deg = (extreme[1] - psi) / DEG;
+    r->overshoot1_deg = (extreme[1] - psi) / SHIPSIM_DEG;
   if (reversals >= 3)
-    r->overshoot2_deg = (extreme[2] - psi) / DEG;
+    r->overshoot2_deg = (extreme[2] - psi) / SHIPSIM_DEG;
   if (reversals >= 4)
-    r->overshoot3_deg = (extreme[3] - psi) / DEG;
+    r->overshoot3_deg = (extreme[3] - psi) / SHIPSIM_DEG;
   result = 0;
 out:
   validate_finish(&ship, r);

@@ -23,10 +23,9 @@
 #include "client_options.h"
 #include "client_session.h"
 #include "client_station.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define BATCH_PERIOD_S 0.001
 
 static const char *program = "flood_probe";
@@ -153,7 +152,7 @@ int main(int argc, char **argv)
   c.schema_version = shipsim_SCHEMA_VERSION;
   c.steering_valid = true;
   c.steering_mode = shipsim_STEERING_FOLLOW_UP;
-  c.rudder_order = 30.0 * DEG;
+  c.rudder_order = 30.0 * SHIPSIM_DEG;
   unsigned long long sent = 0;
   const double start = shipsim_client_now();
   double next = start;
@@ -187,8 +186,8 @@ int main(int argc, char **argv)
          after.refused - before.refused, after.rate_limited - before.rate_limited,
          after.no_authority - before.no_authority, before.overruns, after.overruns,
          before.worst_lateness * 1e3, after.worst_lateness * 1e3);
-  printf("own ship's rudder order: %.3f deg before, %.3f deg after\n", order_before / DEG,
-         order_after / DEG);
+  printf("own ship's rudder order: %.3f deg before, %.3f deg after\n", order_before / SHIPSIM_DEG,
+         order_after / SHIPSIM_DEG);
   shipsim_station_link_destroy(&link);
   dds_delete(participant);
   if (!check)

@@ -11,13 +11,10 @@
 
 #include <cmocka.h>
 
-#include "motion_math.h"
 #include "shipsim/config.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/session.h"
 #include "shipsim/vector3.h"
-
-#define DEG SHIPSIM_MOTION_DEG
-#define PI SHIPSIM_MOTION_PI
 
 shipsim_platform_config *motion_test_platform(void)
 {
@@ -122,9 +119,10 @@ typedef struct wave_component {
 static const wave_component beam_sea[] = {
     {2, 2.8, 12.0, 0.0},        {2, 1.4, 9.1, 1.3},         {2, 0.8, 16.3, 2.9},
     {1, 2.5, 12.0, 1.6},        {1, 1.2, 9.1, 2.4},
-    {3, 15.0 * DEG, 14.2, 0.4}, {3, 6.0 * DEG, 10.3, 2.2}, {3, 5.0 * DEG, 18.7, 4.1},
-    {4, 1.5 * DEG, 8.9, 0.9},   {4, 0.8 * DEG, 6.8, 3.3},
-    {5, 1.0 * DEG, 13.1, 5.0},
+    {3, 15.0 * SHIPSIM_DEG, 14.2, 0.4}, {3, 6.0 * SHIPSIM_DEG, 10.3, 2.2},
+    {3, 5.0 * SHIPSIM_DEG, 18.7, 4.1},
+    {4, 1.5 * SHIPSIM_DEG, 8.9, 0.9},   {4, 0.8 * SHIPSIM_DEG, 6.8, 3.3},
+    {5, 1.0 * SHIPSIM_DEG, 13.1, 5.0},
 };
 #define BEAM_SEA_SPEED 5.0
 
@@ -139,7 +137,7 @@ static void beam_sea_pose(const void *context, double t, double eta[6], double w
   memset(wave, 0, 6 * sizeof wave[0]);
   for (size_t i = 0; i < sizeof beam_sea / sizeof beam_sea[0]; i++) {
     const wave_component *w = &beam_sea[i];
-    wave[w->axis] += c->scale * w->amplitude * sin(2.0 * PI * t / w->period + w->phase);
+    wave[w->axis] += c->scale * w->amplitude * sin(2.0 * SHIPSIM_PI * t / w->period + w->phase);
   }
   memcpy(eta, wave, 6 * sizeof eta[0]);
   eta[0] = BEAM_SEA_SPEED * t;
@@ -165,9 +163,9 @@ static void sines_pose(const void *context, double t, double eta[6], double wave
 {
   const motion_sines *s = context;
   memset(eta, 0, 6 * sizeof eta[0]);
-  eta[2] = s->heave * sin(2.0 * PI * t / s->heave_period);
-  eta[3] = s->roll * sin(2.0 * PI * t / s->roll_period);
-  eta[4] = s->pitch * sin(2.0 * PI * t / s->pitch_period + 0.7);
+  eta[2] = s->heave * sin(2.0 * SHIPSIM_PI * t / s->heave_period);
+  eta[3] = s->roll * sin(2.0 * SHIPSIM_PI * t / s->roll_period);
+  eta[4] = s->pitch * sin(2.0 * SHIPSIM_PI * t / s->pitch_period + 0.7);
   memcpy(wave, eta, 6 * sizeof eta[0]);
 }
 

@@ -20,12 +20,10 @@
 #include <cmocka.h>
 
 #include "shipsim/authority.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/session.h"
 #include "test_assert.h"
 #include "test_support.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 typedef struct fixture {
   test_scenario scenario;
@@ -140,7 +138,7 @@ static void test_no_authority(void **state)
   shipsim_session_counters before, after;
   shipsim_session_counters_get(f->session, &before);
   shipsim_refusal why;
-  assert_int_equal(rudder(f, "helm-1", 10 * DEG, &why), SHIPSIM_E_REFUSED);
+  assert_int_equal(rudder(f, "helm-1", 10 * SHIPSIM_DEG, &why), SHIPSIM_E_REFUSED);
   assert_int_equal(why.code, SHIPSIM_REFUSAL_NO_AUTHORITY);
   assert_string_equal(why.field, "station_id");
   assert_non_null(strstr(why.text, "nobody holds steering"));
@@ -152,8 +150,8 @@ static void test_no_authority(void **state)
   assert_string_equal(e.station_id, "helm-1");
   assert_int_equal(e.command_id, f->id);
   /* the timeline is the exercise's author: it needs no control */
-  assert_int_equal(rudder(f, "timeline", 3 * DEG, NULL), SHIPSIM_OK);
-  assert_near(rudder_order_in_force(f), 3 * DEG, 1e-15);
+  assert_int_equal(rudder(f, "timeline", 3 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
+  assert_near(rudder_order_in_force(f), 3 * SHIPSIM_DEG, 1e-15);
   /* holding steering does not give the engine: a mixed order is refused whole */
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_REQUEST, "steering", NULL, NULL),
                    SHIPSIM_OK);
@@ -163,14 +161,14 @@ static void test_no_authority(void **state)
   o.station_id = "helm-1";
   o.command_id = ++f->id;
   o.steering_valid = true;
-  o.rudder_order = 7 * DEG;
+  o.rudder_order = 7 * SHIPSIM_DEG;
   o.engine_count = 1;
   o.engines[0] = (shipsim_engine_order){.propulsor = 0, .use_telegraph = true, .telegraph_step = 0};
   assert_int_equal(shipsim_session_apply_helm(f->session, &o, "HelmCommand", &why),
                    SHIPSIM_E_REFUSED);
   assert_int_equal(why.code, SHIPSIM_REFUSAL_NO_AUTHORITY);
   assert_non_null(strstr(why.text, "propulsor:0"));
-  assert_near(rudder_order_in_force(f), 3 * DEG, 1e-15);
+  assert_near(rudder_order_in_force(f), 3 * SHIPSIM_DEG, 1e-15);
   shipsim_thruster_order t;
   memset(&t, 0, sizeof t);
   t.vessel_id = "ownship";
@@ -199,7 +197,7 @@ static void test_request_and_release(void **state)
   /* asking again for what one holds is fine */
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_REQUEST, "all", NULL, NULL), SHIPSIM_OK);
   assert_string_equal(holder(f, "propulsor:0"), "helm-1");
-  assert_int_equal(rudder(f, "helm-1", 10 * DEG, NULL), SHIPSIM_OK);
+  assert_int_equal(rudder(f, "helm-1", 10 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
   /* another station does not get a group that is held, not even part of "all" */
   shipsim_refusal why;
   assert_int_equal(control(f, "helm-2", SHIPSIM_CONTROL_REQUEST, "all", NULL, &why),
@@ -208,14 +206,14 @@ static void test_request_and_release(void **state)
   assert_string_equal(why.field, "group");
   assert_non_null(strstr(why.text, "helm-1"));
   assert_string_equal(holder(f, "steering"), "helm-1");
-  assert_int_equal(rudder(f, "helm-2", -10 * DEG, &why), SHIPSIM_E_REFUSED);
-  assert_near(rudder_order_in_force(f), 10 * DEG, 1e-15);
+  assert_int_equal(rudder(f, "helm-2", -10 * SHIPSIM_DEG, &why), SHIPSIM_E_REFUSED);
+  assert_near(rudder_order_in_force(f), 10 * SHIPSIM_DEG, 1e-15);
   /* release: free again, the order in force stays */
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_RELEASE, "steering", NULL, NULL),
                    SHIPSIM_OK);
   assert_string_equal(holder(f, "steering"), "");
   assert_string_equal(holder(f, "propulsor:0"), "helm-1");
-  assert_near(rudder_order_in_force(f), 10 * DEG, 1e-15);
+  assert_near(rudder_order_in_force(f), 10 * SHIPSIM_DEG, 1e-15);
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_RELEASE, "steering", NULL, &why),
                    SHIPSIM_E_REFUSED);
   assert_int_equal(why.code, SHIPSIM_REFUSAL_STATE);
@@ -224,9 +222,9 @@ static void test_request_and_release(void **state)
                    SHIPSIM_OK);
   for (int k = 0; k < 100; k++)
     assert_int_equal(shipsim_session_step(f->session), SHIPSIM_OK);
-  assert_near(rudder_order_in_force(f), 10 * DEG, 1e-15);
-  assert_int_equal(rudder(f, "helm-2", -5 * DEG, NULL), SHIPSIM_OK);
-  assert_near(rudder_order_in_force(f), -5 * DEG, 1e-15);
+  assert_near(rudder_order_in_force(f), 10 * SHIPSIM_DEG, 1e-15);
+  assert_int_equal(rudder(f, "helm-2", -5 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
+  assert_near(rudder_order_in_force(f), -5 * SHIPSIM_DEG, 1e-15);
 }
 
 static void test_instructor(void **state)
@@ -234,7 +232,7 @@ static void test_instructor(void **state)
   fixture *f = *state;
   shipsim_refusal why;
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_REQUEST, "all", NULL, NULL), SHIPSIM_OK);
-  assert_int_equal(rudder(f, "helm-1", 10 * DEG, NULL), SHIPSIM_OK);
+  assert_int_equal(rudder(f, "helm-1", 10 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
   /* a helm may not grant, revoke or override */
   assert_int_equal(control(f, "helm-2", SHIPSIM_CONTROL_GRANT, "steering", "helm-2", &why),
                    SHIPSIM_E_REFUSED);
@@ -250,9 +248,9 @@ static void test_instructor(void **state)
                    SHIPSIM_OK);
   assert_string_equal(holder(f, "steering"), "helm-2");
   assert_string_equal(holder(f, "propulsor:0"), "helm-1");
-  assert_near(rudder_order_in_force(f), 10 * DEG, 1e-15);
+  assert_near(rudder_order_in_force(f), 10 * SHIPSIM_DEG, 1e-15);
   assert_int_equal(rudder(f, "helm-1", 0.0, &why), SHIPSIM_E_REFUSED);
-  assert_int_equal(rudder(f, "helm-2", 2 * DEG, NULL), SHIPSIM_OK);
+  assert_int_equal(rudder(f, "helm-2", 2 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
   /* grants to nobody or to a stranger are refused */
   assert_int_equal(control(f, "teacher", SHIPSIM_CONTROL_GRANT, "steering", "", &why),
                    SHIPSIM_E_REFUSED);
@@ -265,19 +263,19 @@ static void test_instructor(void **state)
   assert_int_equal(control(f, "teacher", SHIPSIM_CONTROL_OVERRIDE, "all", NULL, NULL), SHIPSIM_OK);
   assert_string_equal(holder(f, "steering"), "teacher");
   assert_string_equal(holder(f, "propulsor:0"), "teacher");
-  assert_int_equal(rudder(f, "teacher", -3 * DEG, NULL), SHIPSIM_OK);
+  assert_int_equal(rudder(f, "teacher", -3 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
   assert_int_equal(control(f, "teacher", SHIPSIM_CONTROL_REVOKE, "propulsors", NULL, NULL),
                    SHIPSIM_OK);
   assert_string_equal(holder(f, "propulsor:0"), "");
   assert_string_equal(holder(f, "steering"), "teacher");
-  assert_near(rudder_order_in_force(f), -3 * DEG, 1e-15);
+  assert_near(rudder_order_in_force(f), -3 * SHIPSIM_DEG, 1e-15);
 }
 
 static void test_station_lost(void **state)
 {
   fixture *f = *state;
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_REQUEST, "all", NULL, NULL), SHIPSIM_OK);
-  assert_int_equal(rudder(f, "helm-1", 10 * DEG, NULL), SHIPSIM_OK);
+  assert_int_equal(rudder(f, "helm-1", 10 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
   drain(f);
   join(f->session, "helm-2", "helm", 2.5);
   join(f->session, "teacher", "instructor", 2.5);
@@ -289,7 +287,7 @@ static void test_station_lost(void **state)
   shipsim_event e = expect_event(f, SHIPSIM_EVENT_ALARM, "control_lost");
   assert_int_equal(e.severity, SHIPSIM_SEVERITY_ALARM);
   assert_string_equal(e.station_id, "helm-1");
-  assert_near(rudder_order_in_force(f), 10 * DEG, 1e-15);
+  assert_near(rudder_order_in_force(f), 10 * SHIPSIM_DEG, 1e-15);
   /* back with a heartbeat, it has to ask again; the alarm clears when a group is taken */
   join(f->session, "helm-1", "helm", 3.2);
   shipsim_refusal why;

@@ -22,12 +22,11 @@
 #include "shipsim/authority.h"
 #include "shipsim/autopilot.h"
 #include "shipsim/config.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/session.h"
 #include "shipsim/steering.h"
 #include "test_assert.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define TICKS_PER_S 50
 
 typedef struct fixture {
@@ -120,22 +119,24 @@ static void test_defaults_and_refusals(void **state)
   double rot = 0.0, rudder = 0.0;
   shipsim_autopilot_defaults(s175(f), &rot, &rudder);
   assert_near(rot, 0.04 * sqrt(9.81 / 175.0), 1e-12);
-  assert_near(rot / DEG, 0.5426, 1e-3);
-  assert_near(rudder, 35.0 * DEG, 1e-12);
+  assert_near(rot / SHIPSIM_DEG, 0.5426, 1e-3);
+  assert_near(rudder, 35.0 * SHIPSIM_DEG, 1e-12);
 
   shipsim_refusal why;
   assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, NAN, 0, 0, &why), SHIPSIM_E_REFUSED);
   assert_int_equal(why.code, SHIPSIM_REFUSAL_NOT_FINITE);
   assert_string_equal(why.field, "heading_order");
-  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 400 * DEG, 0, 0, &why), SHIPSIM_E_REFUSED);
+  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 400 * SHIPSIM_DEG, 0, 0, &why),
+                   SHIPSIM_E_REFUSED);
   assert_int_equal(why.code, SHIPSIM_REFUSAL_OUT_OF_RANGE);
-  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 90 * DEG, -0.01, 0, &why),
+  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 90 * SHIPSIM_DEG, -0.01, 0, &why),
                    SHIPSIM_E_REFUSED);
   assert_string_equal(why.field, "rot_limit");
-  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 90 * DEG, INFINITY, 0, &why),
+  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 90 * SHIPSIM_DEG, INFINITY, 0, &why),
                    SHIPSIM_E_REFUSED);
   assert_int_equal(why.code, SHIPSIM_REFUSAL_NOT_FINITE);
-  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 90 * DEG, 0, 36 * DEG, &why),
+  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, 90 * SHIPSIM_DEG, 0, 36 * SHIPSIM_DEG,
+                         &why),
                    SHIPSIM_E_REFUSED);
   assert_string_equal(why.field, "rudder_limit");
   /* nothing of that changed the steering */
@@ -143,10 +144,10 @@ static void test_defaults_and_refusals(void **state)
   shipsim_session_steering(f->session, 0, &steering);
   assert_int_equal(steering.mode, SHIPSIM_STEERING_FOLLOW_UP);
   /* negative headings are taken, wrapped */
-  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, -90 * DEG, 0, 0, NULL), SHIPSIM_OK);
+  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, -90 * SHIPSIM_DEG, 0, 0, NULL), SHIPSIM_OK);
   shipsim_session_steering(f->session, 0, &steering);
   assert_int_equal(steering.mode, SHIPSIM_STEERING_AUTOPILOT);
-  assert_near(steering.heading_order, 270 * DEG, 1e-12);
+  assert_near(steering.heading_order, 270 * SHIPSIM_DEG, 1e-12);
   assert_near(steering.rot_limit, rot, 1e-15);
 }
 
@@ -174,39 +175,40 @@ static void test_turn_at_default_limit(void **state)
   fixture *f = *state;
   double limit = 0.0, max_rate, max_rudder, overshoot;
   shipsim_autopilot_defaults(s175(f), &limit, NULL);
-  turn(f, 105 * DEG, 0.0, 0.0, &max_rate, &max_rudder, &overshoot);
+  turn(f, 105 * SHIPSIM_DEG, 0.0, 0.0, &max_rate, &max_rudder, &overshoot);
   shipsim_vessel_state st = state_of(f);
-  assert_near(wrap_pi(st.eta[5] - 105 * DEG) / DEG, 0.0, 0.05);
-  assert_near(st.nu[5] / DEG, 0.0, 0.005);
+  assert_near(wrap_pi(st.eta[5] - 105 * SHIPSIM_DEG) / SHIPSIM_DEG, 0.0, 0.05);
+  assert_near(st.nu[5] / SHIPSIM_DEG, 0.0, 0.005);
   assert_true(max_rate <= limit);
   assert_true(max_rate >= 0.8 * limit);     /* it does use the limit */
-  assert_true(max_rudder <= 35 * DEG);
-  assert_true(overshoot < 1.0 * DEG);
+  assert_true(max_rudder <= 35 * SHIPSIM_DEG);
+  assert_true(overshoot < 1.0 * SHIPSIM_DEG);
 }
 
 static void test_turn_at_set_limits(void **state)
 {
   fixture *f = *state;
   double max_rate, max_rudder, overshoot;
-  turn(f, 345 * DEG, 0.3 * DEG, 10 * DEG, &max_rate, &max_rudder, &overshoot);
+  turn(f, 345 * SHIPSIM_DEG, 0.3 * SHIPSIM_DEG, 10 * SHIPSIM_DEG, &max_rate, &max_rudder,
+       &overshoot);
   shipsim_vessel_state st = state_of(f);
-  assert_near(wrap_pi(st.eta[5] - 345 * DEG) / DEG, 0.0, 0.05);
-  assert_true(max_rate <= 0.3 * DEG);
-  assert_true(max_rudder <= 10 * DEG + 1e-12);
-  assert_true(overshoot < 1.0 * DEG);
+  assert_near(wrap_pi(st.eta[5] - 345 * SHIPSIM_DEG) / SHIPSIM_DEG, 0.0, 0.05);
+  assert_true(max_rate <= 0.3 * SHIPSIM_DEG);
+  assert_true(max_rudder <= 10 * SHIPSIM_DEG + 1e-12);
+  assert_true(overshoot < 1.0 * SHIPSIM_DEG);
 }
 
 static void test_bumpless_switching(void **state)
 {
   fixture *f = *state;
   /* follow-up 5 deg, turning; the autopilot takes over holding the present heading */
-  assert_int_equal(order(f, SHIPSIM_STEERING_FOLLOW_UP, 5 * DEG, 0, 0, NULL), SHIPSIM_OK);
+  assert_int_equal(order(f, SHIPSIM_STEERING_FOLLOW_UP, 5 * SHIPSIM_DEG, 0, 0, NULL), SHIPSIM_OK);
   run(f, 30.0);
   shipsim_vessel_state before = state_of(f);
-  assert_near(before.actuators.rudders[0].order, 5 * DEG, 1e-12);
+  assert_near(before.actuators.rudders[0].order, 5 * SHIPSIM_DEG, 1e-12);
   assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, before.eta[5], 0, 0, NULL), SHIPSIM_OK);
   shipsim_vessel_state now = state_of(f);
-  assert_near(now.actuators.rudders[0].order, 5 * DEG, 1e-12); /* no jump on engaging */
+  assert_near(now.actuators.rudders[0].order, 5 * SHIPSIM_DEG, 1e-12); /* no jump on engaging */
   double previous = now.actuators.rudders[0].order, largest_step = 0.0;
   for (int k = 0; k < 20 * TICKS_PER_S; k++) {
     run(f, 1.0 / TICKS_PER_S);
@@ -214,14 +216,14 @@ static void test_bumpless_switching(void **state)
     largest_step = fmax(largest_step, fabs(o - previous));
     previous = o;
   }
-  assert_true(largest_step < 0.1 * DEG); /* the order moves smoothly, tick by tick */
+  assert_true(largest_step < 0.1 * SHIPSIM_DEG); /* the order moves smoothly, tick by tick */
   /* a new heading while engaged: the turn in progress carries on, no jump either */
   double order_before = state_of(f).actuators.rudders[0].order;
-  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, before.eta[5] + 30 * DEG, 0.2 * DEG, 0,
-                         NULL),
+  assert_int_equal(order(f, SHIPSIM_STEERING_AUTOPILOT, before.eta[5] + 30 * SHIPSIM_DEG,
+                         0.2 * SHIPSIM_DEG, 0, NULL),
                    SHIPSIM_OK);
   run(f, 1.0 / TICKS_PER_S);
-  assert_near(state_of(f).actuators.rudders[0].order, order_before, 0.1 * DEG);
+  assert_near(state_of(f).actuators.rudders[0].order, order_before, 0.1 * SHIPSIM_DEG);
   /* out of the autopilot into non-follow-up: the order stops where the rudder is */
   run(f, 30.0);
   assert_int_equal(order(f, SHIPSIM_STEERING_NON_FOLLOW_UP, 0, 0, 0, NULL), SHIPSIM_OK);

@@ -21,9 +21,7 @@
 
 #include "shipsim/config.h"
 #include "shipsim/dp_allocation.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 static shipsim_vessel_config *osv;
 
@@ -133,14 +131,15 @@ static void test_rate_and_zones(void **state)
   for (int step = 0; step < 200; step++) {
     shipsim_dp_allocate(&m, tau, now, 0.1, &a);
     for (int j = 2; j < 4; j++) {
-      double moved = fabs(remainder(a.azimuth[j] - now[j], 2.0 * PI));
+      double moved = fabs(remainder(a.azimuth[j] - now[j], 2.0 * SHIPSIM_PI));
       assert_true(moved <= m.thrusters[j].max_azimuth_rate * 0.1 + 1e-9);
       assert_false(shipsim_dp_in_zone(&m.thrusters[j], a.azimuth[j]));
       now[j] = a.azimuth[j];
     }
   }
   assert_true(m.thrusters[2].zone_count == 1 && m.thrusters[3].zone_count == 1);
-  assert_true(fabs(remainder(m.thrusters[2].zones[0].from - 75.0 * DEG, 2 * PI)) < 1e-9);
+  assert_true(fabs(remainder(m.thrusters[2].zones[0].from - 75.0 * SHIPSIM_DEG, 2 * SHIPSIM_PI)) <
+              1e-9);
 }
 
 static void test_failed_thruster(void **state)

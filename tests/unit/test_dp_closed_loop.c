@@ -27,9 +27,7 @@
 
 #include "dp_trials.h"
 #include "shipsim/config.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 static shipsim_vessel_config *osv;
 
@@ -67,9 +65,9 @@ static void test_station_keeping(void **state)
   char error[256];
   assert_int_equal(shipsim_dp_trial_keeping(&o, 120.0, 600.0, -1, &r, error, sizeof error), SHIPSIM_OK);
   print_message("station keeping: footprint p95 %.2f m, heading p95 %.3f deg, max %.2f m\n",
-                r.footprint_p95, r.heading_p95 / DEG, r.max_excursion);
+                r.footprint_p95, r.heading_p95 / SHIPSIM_DEG, r.max_excursion);
   assert_true(r.footprint_p95 <= 2.0);
-  assert_true(r.heading_p95 <= 1.0 * DEG);
+  assert_true(r.heading_p95 <= 1.0 * SHIPSIM_DEG);
 }
 
 static void test_steps(void **state)
@@ -80,8 +78,8 @@ static void test_steps(void **state)
   char error[256];
   assert_int_equal(shipsim_dp_trial_step(&o, SHIPSIM_DP_STEP_POSITION, 10.0, 120.0, 300.0, &p,
                                          error, sizeof error), SHIPSIM_OK);
-  assert_int_equal(shipsim_dp_trial_step(&o, SHIPSIM_DP_STEP_HEADING, 10.0 * DEG, 120.0, 300.0,
-                                         &h, error, sizeof error), SHIPSIM_OK);
+  assert_int_equal(shipsim_dp_trial_step(&o, SHIPSIM_DP_STEP_HEADING, 10.0 * SHIPSIM_DEG, 120.0,
+                                         300.0, &h, error, sizeof error), SHIPSIM_OK);
   print_message("10 m step: settle %.1f s, overshoot %.1f %%; 10 deg step: settle %.1f s, "
                 "overshoot %.1f %%\n", p.settle_time, 100.0 * p.overshoot, h.settle_time,
                 100.0 * h.overshoot);

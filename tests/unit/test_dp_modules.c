@@ -25,9 +25,7 @@
 #include "shipsim/config.h"
 #include "shipsim/dp_console.h"
 #include "shipsim/dp_protocol.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 static shipsim_vessel_config *osv;
 static shipsim_dp_model model;
@@ -106,23 +104,23 @@ static void test_reference_model(void **state)
   (void)state;
   shipsim_dp_reference ref;
   shipsim_dp_reference_limits_default(&ref.limits);
-  const double start[3] = {0.0, 0.0, 350.0 * DEG - 2.0 * PI};
+  const double start[3] = {0.0, 0.0, 350.0 * SHIPSIM_DEG - 2.0 * SHIPSIM_PI};
   shipsim_dp_reference_reset(&ref, start);
   ref.target[0] = 10.0;
-  ref.target[2] = 10.0 * DEG; /* 20 deg to starboard through north */
+  ref.target[2] = 10.0 * SHIPSIM_DEG; /* 20 deg to starboard through north */
   double max_speed = 0.0, max_north = 0.0, min_heading_step = 0.0, last_heading = ref.position[2];
   for (int k = 0; k < 3000; k++) {
     shipsim_dp_reference_step(&ref, 0.1);
     max_speed = fmax(max_speed, fabs(ref.velocity[0]));
     max_north = fmax(max_north, ref.position[0]);
-    const double step = remainder(ref.position[2] - last_heading, 2.0 * PI);
+    const double step = remainder(ref.position[2] - last_heading, 2.0 * SHIPSIM_PI);
     min_heading_step = fmin(min_heading_step, step);
     last_heading = ref.position[2];
   }
   assert_true(fabs(ref.position[0] - 10.0) < 1e-3);
   assert_true(max_north < 10.0 + 1e-3);                 /* no overshoot */
   assert_true(max_speed <= ref.limits.max_speed[0] + 1e-12);
-  assert_true(fabs(remainder(ref.position[2] - 10.0 * DEG, 2.0 * PI)) < 1e-4);
+  assert_true(fabs(remainder(ref.position[2] - 10.0 * SHIPSIM_DEG, 2.0 * SHIPSIM_PI)) < 1e-4);
   assert_true(min_heading_step > -1e-9);                /* never turned to port */
 }
 
@@ -137,9 +135,9 @@ static void test_controller_and_preset(void **state)
   shipsim_dp_reference_reset(&ref, zero);
   const bool all[3] = {true, true, true}, none[3] = {false, false, false};
   /* 2 m north of the setpoint heading east: the controller pushes south, i.e. to starboard */
-  const double eta[3] = {2.0, 0.0, 90.0 * DEG};
+  const double eta[3] = {2.0, 0.0, 90.0 * SHIPSIM_DEG};
   double tau[3];
-  ref.position[2] = ref.target[2] = 90.0 * DEG;
+  ref.position[2] = ref.target[2] = 90.0 * SHIPSIM_DEG;
   shipsim_dp_controller_step(&c, eta, zero, &ref, zero, all, none, 0.1, tau);
   assert_true(tau[1] > 0.0 && fabs(tau[0]) < 1.0);
   /* preset: the next output equals the thrust in force */

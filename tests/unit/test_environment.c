@@ -19,11 +19,9 @@
 #include <cmocka.h>
 
 #include "shipsim/environment.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/wind.h"
 #include "test_assert.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 static shipsim_environment *make(const shipsim_environment_config *c, uint64_t seed)
 {
@@ -79,10 +77,10 @@ static void test_wind_and_current_ramp_as_vectors(void **state)
   assert_near(s.wind_direction, atan2(10.0, 5.0), 1e-9);
   assert_near(s.ramp_remaining, 30.0, 1e-9);
   assert_near(s.current_direction, 0.0, 1e-9);    /* through north, not the long way round */
-  assert_near(s.current_speed, cos(10.0 * DEG), 1e-9);
+  assert_near(s.current_speed, cos(10.0 * SHIPSIM_DEG), 1e-9);
   shipsim_environment_sample_at(e, 200.0, &s);
   assert_near(s.wind_speed, 20.0, 1e-9);
-  assert_near(s.wind_direction, 90.0 * DEG, 1e-9);
+  assert_near(s.wind_direction, 90.0 * SHIPSIM_DEG, 1e-9);
   assert_near(s.ramp_remaining, 0.0, 0.0);
   shipsim_environment_destroy(&e);
 }
@@ -192,7 +190,7 @@ static void test_gusts(void **state)
       shipsim_environment_sample_at(other, (double)i, &s3);
       assert_true(s.wind_speed == s2.wind_speed);
       differs = differs || s.wind_speed != s3.wind_speed;
-      assert_near(s.wind_direction, 200.0 * DEG, 1e-12);   /* gusts are along the mean */
+      assert_near(s.wind_direction, 200.0 * SHIPSIM_DEG, 1e-12);   /* gusts are along the mean */
       assert_near(s.wind_mean_speed, 15.0, 1e-12);
       sum += s.wind_speed;
       sum2 += s.wind_speed * s.wind_speed;
@@ -234,7 +232,7 @@ static void test_current_varies_slowly(void **state)
     shipsim_environment_sample_at(e, 10.0 * i, &s);
     speed += s.current_speed;
     speed2 += s.current_speed * s.current_speed;
-    const double d = remainder(s.current_direction - 45.0 * DEG, 2.0 * PI);
+    const double d = remainder(s.current_direction - 45.0 * SHIPSIM_DEG, 2.0 * SHIPSIM_PI);
     direction += d;
     direction2 += d * d;
     step = fmax(step, fabs(s.current_speed - previous.current_speed));
@@ -244,10 +242,11 @@ static void test_current_varies_slowly(void **state)
   const double mean = speed / n, sigma = sqrt(speed2 / n - mean * mean);
   const double dmean = direction / n, dsigma = sqrt(direction2 / n - dmean * dmean);
   print_message("      current speed %.3f +- %.3f m/s, direction %+.2f +- %.2f deg, largest "
-                "change in 10 s %.4f m/s\n", mean, sigma, dmean / DEG, dsigma / DEG, step);
+                "change in 10 s %.4f m/s\n", mean, sigma, dmean / SHIPSIM_DEG, dsigma / SHIPSIM_DEG,
+                step);
   assert_near(mean, 1.0, 0.05);
   assert_near(sigma, 0.2, 0.15 * 0.2);
-  assert_near(dsigma, 10.0 * DEG, 0.15 * 10.0 * DEG);
+  assert_near(dsigma, 10.0 * SHIPSIM_DEG, 0.15 * 10.0 * SHIPSIM_DEG);
   assert_true(step < 0.05);   /* slowly variable: no jumps */
   shipsim_environment_destroy(&e);
 }

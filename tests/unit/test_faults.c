@@ -20,12 +20,11 @@
 
 #include "shipsim/authority.h"
 #include "shipsim/faults.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/session.h"
 #include "test_assert.h"
 #include "test_support.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define TICKS_PER_S 50
 
 typedef struct fixture {
@@ -109,24 +108,24 @@ static bool has_event(fixture *f, shipsim_event_kind kind, const char *code)
 static void test_rudder_jam(void **state)
 {
   fixture *f = *state;
-  rudder(f, 20 * DEG);
+  rudder(f, 20 * SHIPSIM_DEG);
   run(f, 2.0);
   const double jammed_at = now(f).actuators.rudders[0].angle;
-  assert_near(jammed_at, 4.64 * DEG, 1e-9);
+  assert_near(jammed_at, 4.64 * SHIPSIM_DEG, 1e-9);
   assert_int_equal(fault(f, true, SHIPSIM_FAULT_RUDDER_JAM, 0, 0.0, NULL), SHIPSIM_OK);
   assert_true(has_event(f, SHIPSIM_EVENT_ALARM, "fault"));
   run(f, 3.0);
-  rudder(f, -10 * DEG);
+  rudder(f, -10 * SHIPSIM_DEG);
   run(f, 3.0);
   shipsim_vessel_state st = now(f);
   assert_near(st.actuators.rudders[0].angle, jammed_at, 0.0);
   assert_true(st.actuators.rudders[0].failed);
-  assert_near(st.actuators.rudders[0].order, -10 * DEG, 1e-15); /* the order is kept */
+  assert_near(st.actuators.rudders[0].order, -10 * SHIPSIM_DEG, 1e-15); /* the order is kept */
   assert_int_equal(fault(f, false, SHIPSIM_FAULT_RUDDER_JAM, 0, 0.0, NULL), SHIPSIM_OK);
   assert_true(has_event(f, SHIPSIM_EVENT_ALARM_CLEARED, "fault"));
   assert_false(now(f).actuators.rudders[0].failed);
   run(f, 1.0);
-  assert_near(now(f).actuators.rudders[0].angle, jammed_at - 2.32 * DEG, 1e-9);
+  assert_near(now(f).actuators.rudders[0].angle, jammed_at - 2.32 * SHIPSIM_DEG, 1e-9);
 }
 
 static void test_steering_pump(void **state)
@@ -135,18 +134,18 @@ static void test_steering_pump(void **state)
   assert_int_equal(fault(f, true, SHIPSIM_FAULT_STEERING_PUMP, 0, 0.0, NULL), SHIPSIM_OK);
   assert_int_equal(shipsim_session_fault_count(f->session), 1);
   assert_near(shipsim_session_fault(f->session, 0)->value, 0.5, 0.0);
-  rudder(f, 20 * DEG);
+  rudder(f, 20 * SHIPSIM_DEG);
   run(f, 2.0);
-  assert_near(now(f).actuators.rudders[0].angle, 2.32 * DEG, 1e-9); /* half of 4.64 */
+  assert_near(now(f).actuators.rudders[0].angle, 2.32 * SHIPSIM_DEG, 1e-9); /* half of 4.64 */
   assert_true(now(f).actuators.rudders[0].failed);
   /* a second injection updates the factor */
   assert_int_equal(fault(f, true, SHIPSIM_FAULT_STEERING_PUMP, 0, 0.25, NULL), SHIPSIM_OK);
   assert_int_equal(shipsim_session_fault_count(f->session), 1);
   run(f, 2.0);
-  assert_near(now(f).actuators.rudders[0].angle, (2.32 + 1.16) * DEG, 1e-9);
+  assert_near(now(f).actuators.rudders[0].angle, (2.32 + 1.16) * SHIPSIM_DEG, 1e-9);
   assert_int_equal(fault(f, false, SHIPSIM_FAULT_STEERING_PUMP, 0, 0.0, NULL), SHIPSIM_OK);
   run(f, 1.0);
-  assert_near(now(f).actuators.rudders[0].angle, (2.32 + 1.16 + 2.32) * DEG, 1e-9);
+  assert_near(now(f).actuators.rudders[0].angle, (2.32 + 1.16 + 2.32) * SHIPSIM_DEG, 1e-9);
 }
 
 static void test_engine_trip(void **state)

@@ -21,9 +21,7 @@
 
 #include "test_assert.h"
 #include "validate.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#include "shipsim/scalar_math.h"
 
 static void run(validate_manoeuvre manoeuvre, const validate_options *o, validate_result *r)
 {
@@ -127,17 +125,17 @@ static void expect_gear_limits(const char *vessel, double rate_override)
   o.rudder_rate_dps = rate_override;
   validate_result r;
   run(validate_zigzag, &o, &r);
-  const double rate = rate_override * DEG;
+  const double rate = rate_override * SHIPSIM_DEG;
   bool reached_stop = false;
   for (size_t i = 1; i < r.series.count; i++) {
     const double step = r.series.samples[i].helm - r.series.samples[i - 1].helm;
     if (fabs(step) > rate * r.tick * (1.0 + 1e-9))
       fail_msg("%s: helm moved %g deg in one tick of %g s (rate %g deg/s)", vessel,
-               step / DEG, r.tick, rate_override);
-    if (fabs(r.series.samples[i].helm) > 35.0 * DEG * (1.0 + 1e-12))
+               step / SHIPSIM_DEG, r.tick, rate_override);
+    if (fabs(r.series.samples[i].helm) > 35.0 * SHIPSIM_DEG * (1.0 + 1e-12))
       fail_msg("%s: helm at %g deg, beyond the 35 deg stop", vessel,
-               r.series.samples[i].helm / DEG);
-    reached_stop = reached_stop || fabs(r.series.samples[i].helm) > 35.0 * DEG - 1e-9;
+               r.series.samples[i].helm / SHIPSIM_DEG);
+    reached_stop = reached_stop || fabs(r.series.samples[i].helm) > 35.0 * SHIPSIM_DEG - 1e-9;
   }
   assert_true(reached_stop); /* the test must have pushed the gear to its limits */
   validate_result_free(&r);

@@ -20,10 +20,8 @@
 
 #include "shipsim/force_model.h"
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 #include "test_assert.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 /* Relative comparison for forces of very different sizes. */
 #define assert_close(a, b) assert_near((a), (b), 1e-7 * fmax(1.0, fabs((double)(b))))
@@ -168,7 +166,7 @@ static void test_son_nomoto_turning_state(void **state)
   son_nomoto_vessel_init(&v);
   const double eta[6] = {0, 0, 0, 0.05, 0, 0}, nu[6] = {7.0, -0.7, 0, 0.002, 0, 0.01};
   shipsim_force_output out;
-  evaluate(&v.config, eta, nu, 10.0 * DEG, 70.0, &out, NULL);
+  evaluate(&v.config, eta, nu, 10.0 * SHIPSIM_DEG, 70.0, &out, NULL);
   const double hand[4] = {-109329.034239, 1422856.38268, -6335703.9513, -21923482.9204};
   expect_forces(&v.config, eta, nu, hand, &out);
   assert_close(out.propulsor_thrust[0], 411301.238057);
@@ -184,8 +182,8 @@ static void test_son_nomoto_mirror_symmetry(void **state)
   const double eta[6] = {0, 0, 0, 0.05, 0, 0}, nu[6] = {7.0, -0.7, 0, 0.002, 0, 0.01};
   const double eta_m[6] = {0, 0, 0, -0.05, 0, 0}, nu_m[6] = {7.0, 0.7, 0, -0.002, 0, -0.01};
   shipsim_force_output a, b;
-  evaluate(&v.config, eta, nu, 10.0 * DEG, 70.0, &a, NULL);
-  evaluate(&v.config, eta_m, nu_m, -10.0 * DEG, 70.0, &b, NULL);
+  evaluate(&v.config, eta, nu, 10.0 * SHIPSIM_DEG, 70.0, &a, NULL);
+  evaluate(&v.config, eta_m, nu_m, -10.0 * SHIPSIM_DEG, 70.0, &b, NULL);
   const double sign[6] = {1, -1, 1, -1, 1, -1};
   for (int i = 0; i < 6; i++)
     assert_near(b.force[i], sign[i] * a.force[i], 1e-9 * fmax(1.0, fabs(a.force[i])));

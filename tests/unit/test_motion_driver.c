@@ -29,8 +29,8 @@
 #include "motion_math.h"
 #include "motion_test_support.h"
 #include "test_assert.h"
+#include "shipsim/scalar_math.h"
 
-#define DEG SHIPSIM_MOTION_DEG
 #define RATE 200.0
 #define H (1.0 / RATE)
 /* The violent sea: NULL = the synthetic beam sea; a scenario name = that scenario. */
@@ -216,7 +216,7 @@ static void engage_from_a_heeled_ship_ramps_in_the_heel(void **state)
    * in through the ramp, not as a step */
   const shipsim_platform_config *c = *state;
   shipsim_motion_driver *d = driver_for(c, SHIPSIM_PLATFORM_CUEING);
-  const double heel = 5.0 * DEG;
+  const double heel = 5.0 * SHIPSIM_DEG;
   double accel[6] = {0, 0, 0, 0, 0, 0};
   motion_source ship = motion_source_constant(accel, NULL);
   shipsim_motion_sample s;
@@ -426,7 +426,7 @@ static bool watch_replication(const shipsim_motion_output *out, double now, void
   replication_watch *w = context;
   if (out->state != SHIPSIM_PLATFORM_ENGAGED)
     return true;
-  const double t = (double)out->sim_time_ns * 1e-9, pi = SHIPSIM_MOTION_PI;
+  const double t = (double)out->sim_time_ns * 1e-9, pi = SHIPSIM_PI;
   const double roll = w->sea->roll * sin(2.0 * pi * t / w->sea->roll_period);
   const double pitch = w->sea->pitch * sin(2.0 * pi * t / w->sea->pitch_period + 0.7);
   w->worst_roll = fmax(w->worst_roll, fabs(out->pose_reached[3] - roll));
@@ -452,8 +452,8 @@ static void replicate(const shipsim_platform_config *c, double roll, double pitc
   double now = 0.0;
   motion_run_engaged(d, &sea, H, &now, 300.0, &stats, watch_replication, &watch);
   print_message("replication: roll %5.2f deg, pitch %5.2f deg: worst error %.1e %% and %.1e %% "
-                "of the amplitudes\n", roll / DEG, pitch / DEG, 100.0 * watch.worst_roll / roll,
-                100.0 * watch.worst_pitch / pitch);
+                "of the amplitudes\n", roll / SHIPSIM_DEG, pitch / SHIPSIM_DEG,
+                100.0 * watch.worst_roll / roll, 100.0 * watch.worst_pitch / pitch);
   assert_true(watch.worst_roll <= 0.01 * roll);
   assert_true(watch.worst_pitch <= 0.01 * pitch);
   assert_within_leg_limits(c, &stats);

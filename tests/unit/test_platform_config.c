@@ -18,11 +18,9 @@
 
 #include <cmocka.h>
 
-#include "motion_math.h"
 #include "platform_config.h"
 #include "test_assert.h"
-
-#define DEG SHIPSIM_MOTION_DEG
+#include "shipsim/scalar_math.h"
 
 static char shipped[4096];
 
@@ -149,9 +147,9 @@ static void shipped_platform_loads(void **state)
   assert_near(c->geometry.base[3][1], 0.6994, 0.0);
   assert_near(c->geometry.platform[5][1], -0.5706, 0.0);
   assert_near(c->geometry.max_velocity, 0.5, 0.0);
-  assert_near(c->workspace[3], 20.0 * DEG, 1e-15);
+  assert_near(c->workspace[3], 20.0 * SHIPSIM_DEG, 1e-15);
   assert_near(c->cue_point[2], -24.0, 0.0);
-  assert_near(c->washout.tilt_rate_limit, 3.0 * DEG, 1e-15);
+  assert_near(c->washout.tilt_rate_limit, 3.0 * SHIPSIM_DEG, 1e-15);
   assert_near(c->washout.translation_omega[2], 3.5, 0.0);
   for (int i = 0; i < 6; i++)
     assert_near(c->neutral_lengths[i], 1.1105, 5e-4);

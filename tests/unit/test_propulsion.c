@@ -19,18 +19,18 @@
 
 #include "shipsim/actuators.h"
 #include "shipsim/propulsion.h"
+#include "shipsim/scalar_math.h"
 #include "test_assert.h"
 
-#define PI 3.14159265358979323846
 #define RHO 1025.0
 
 /* K_T = C_T* (pi/8)(J^2 + (0.7 pi)^2), beta = atan(J / (0.7 pi)) */
 static void series_kt_kq(shipsim_four_quadrant_series series, double j, double *kt, double *kq)
 {
   double ct, cq;
-  assert_int_equal(shipsim_four_quadrant_coefficients(series, atan2(j, 0.7 * PI), &ct, &cq),
+  assert_int_equal(shipsim_four_quadrant_coefficients(series, atan2(j, 0.7 * SHIPSIM_PI), &ct, &cq),
                    SHIPSIM_OK);
-  const double f = PI / 8.0 * (j * j + 0.49 * PI * PI);
+  const double f = SHIPSIM_PI / 8.0 * (j * j + 0.49 * SHIPSIM_PI * SHIPSIM_PI);
   *kt = ct * f;
   *kq = cq * f;
 }
@@ -79,9 +79,10 @@ static void test_series_other_quadrants(void **state)
     double ahead, astern, locked, q;
     assert_int_equal(shipsim_four_quadrant_coefficients(all[i], 0.0, &ahead, &q), SHIPSIM_OK);
     assert_true(q > 0.0);
-    assert_int_equal(shipsim_four_quadrant_coefficients(all[i], PI, &astern, &q), SHIPSIM_OK);
+    assert_int_equal(shipsim_four_quadrant_coefficients(all[i], SHIPSIM_PI, &astern, &q),
+                     SHIPSIM_OK);
     assert_true(q < 0.0); /* the shaft drives it astern */
-    assert_int_equal(shipsim_four_quadrant_coefficients(all[i], 0.5 * PI, &locked, &q),
+    assert_int_equal(shipsim_four_quadrant_coefficients(all[i], 0.5 * SHIPSIM_PI, &locked, &q),
                      SHIPSIM_OK);
     assert_true(ahead > 0.0 && astern < 0.0 && locked < 0.0);
     assert_true(-astern > 0.5 * ahead && -astern < 1.0 * ahead);
@@ -204,7 +205,7 @@ static void test_torque_limit(void **state)
   shipsim_propulsor_config screw = s175_screw();
   screw.max_rpm_rate = 20.0;
   screw.min_rpm = -120.0;
-  screw.max_power = 2.0 * PI * 2.0 * 1e6;
+  screw.max_power = 2.0 * SHIPSIM_PI * 2.0 * 1e6;
   const shipsim_vessel_config config = {.propulsors = &screw, .propulsor_count = 1};
   const struct {
     double rpm, order, advance_speed, torque, expected;

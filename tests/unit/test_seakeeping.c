@@ -24,13 +24,12 @@
 #include <cmocka.h>
 
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/session.h"
 #include "shipsim/wind.h"
 #include "test_assert.h"
 #include "test_support.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define G SHIPSIM_GRAVITY
 
 /* A scenario of the test vessel alone (no actuators), at rest at the origin, heading north. */
@@ -104,7 +103,8 @@ static void test_heave_long_and_short_waves(void **state)
 {
   (void)state;
   /* L = 100 m. Long: lambda = 12 L (T = 27.7 s); short: lambda = L / 5 (T = 3.6 s). */
-  const double long_period = sqrt(2.0 * PI * 1200.0 / G), short_period = sqrt(2.0 * PI * 20.0 / G);
+  const double long_period = sqrt(2.0 * SHIPSIM_PI * 1200.0 / G);
+  const double short_period = sqrt(2.0 * SHIPSIM_PI * 20.0 / G);
   const double head_long = heave_amplitude_in(long_period, 0.0);
   const double beam_long = heave_amplitude_in(long_period, 90.0);
   const double head_short = heave_amplitude_in(short_period, 0.0);
@@ -127,9 +127,9 @@ static void test_heave_long_and_short_waves(void **state)
   shipsim_seakeeping *sk = shipsim_seakeeping_create(&tv.config, mass, &diag);
   double previous = 0.0;
   for (double ratio = 5.0; ratio <= 100.0; ratio *= 1.5) {   /* lambda / L */
-    const double k = 2.0 * PI / (ratio * 100.0), w = sqrt(G * k);
+    const double k = 2.0 * SHIPSIM_PI / (ratio * 100.0), w = sqrt(G * k);
     shipsim_wave_response r;
-    shipsim_seakeeping_response(sk, w, k, PI, w, &r);
+    shipsim_seakeeping_response(sk, w, k, SHIPSIM_PI, w, &r);
     const double h = hypot(r.re[2], r.im[2]);
     assert_true(h >= previous && h <= 1.0 + 1e-6);
     previous = h;
@@ -154,7 +154,7 @@ static double crossing_frequency(const double *x, long n, double dt)
     }
   }
   assert_true(count >= 5);
-  return 2.0 * PI * (double)count / ((double)(last - first) * dt);
+  return 2.0 * SHIPSIM_PI * (double)count / ((double)(last - first) * dt);
 }
 
 static double encounter_in(double from_deg, double speed)
@@ -186,18 +186,18 @@ static double encounter_in(double from_deg, double speed)
 static void test_encounter_frequency_doppler(void **state)
 {
   (void)state;
-  const double w = 2.0 * PI / 8.0, k = w * w / G, u = 6.0;
+  const double w = 2.0 * SHIPSIM_PI / 8.0, k = w * w / G, u = 6.0;
   const double at_rest = encounter_in(0.0, 0.0);
   const double head = encounter_in(0.0, u);          /* waves from ahead (north) */
   const double following = encounter_in(180.0, u);   /* from astern */
   const double bow = encounter_in(45.0, u);          /* 45 deg off the starboard bow */
   print_message("      omega %.4f: at rest %.4f, head %.4f (Doppler %.4f), following %.4f "
                 "(%.4f), 45 deg %.4f (%.4f)\n", w, at_rest, head, w + k * u, following, w - k * u,
-                bow, w + k * u * cos(45.0 * DEG));
+                bow, w + k * u * cos(45.0 * SHIPSIM_DEG));
   assert_near(at_rest, w, 0.01 * w);
   assert_near(head, w + k * u, 0.01 * (w + k * u));
   assert_near(following, w - k * u, 0.01 * (w - k * u));
-  assert_near(bow, w + k * u * cos(45.0 * DEG), 0.01 * w);
+  assert_near(bow, w + k * u * cos(45.0 * SHIPSIM_DEG), 0.01 * w);
   assert_true(head > at_rest && following < at_rest);
 }
 
@@ -207,12 +207,12 @@ static double roll_period(test_scenario *s, double roll0_deg, double *analytic)
 {
   shipsim_session *session = start(s);
   shipsim_vessel *v = (shipsim_vessel *)shipsim_session_vessel(session, 0);
-  const double eta[6] = {0, 0, 0, roll0_deg * DEG, 0, 0};
+  const double eta[6] = {0, 0, 0, roll0_deg * SHIPSIM_DEG, 0, 0};
   assert_int_equal(shipsim_vessel_set_state(v, 0.0, eta, NULL, NULL), SHIPSIM_OK);
   double mass[36];
   shipsim_vessel_mass_matrix(v, mass);
   const shipsim_particulars *p = &s->vessel.config.particulars;
-  *analytic = 2.0 * PI * sqrt(mass[6 * 3 + 3] / (p->mass * G * p->gm_transverse));
+  *analytic = 2.0 * SHIPSIM_PI * sqrt(mass[6 * 3 + 3] / (p->mass * G * p->gm_transverse));
   const long n = lround(8.0 * *analytic * 50.0);
   double *roll = malloc((size_t)n * sizeof *roll);
   assert_non_null(roll);
@@ -222,7 +222,7 @@ static double roll_period(test_scenario *s, double roll0_deg, double *analytic)
     shipsim_vessel_get_state(v, &st);
     roll[i] = st.eta[3];
   }
-  const double period = 2.0 * PI / crossing_frequency(roll, n, 0.02);
+  const double period = 2.0 * SHIPSIM_PI / crossing_frequency(roll, n, 0.02);
   free(roll);
   shipsim_session_destroy(&session);
   return period;
@@ -284,7 +284,7 @@ static void test_steady_heel_in_beam_wind(void **state)
   assert_near(m.low_frequency.nu_dot[3], 0.0, 1e-6);
   /* The reference's heeling moment at the relative wind the drifting ship feels. */
   double c[4];
-  shipsim_wind_coefficients(&tv->wind, 90.0 * DEG, c);
+  shipsim_wind_coefficients(&tv->wind, 90.0 * SHIPSIM_DEG, c);
   const double v_rw = wind - drift;
   const double h_w = 1.2 * tv->wind.lateral_centroid[1];   /* kappa s_H, OSV kappa 1.2 */
   const double moment = 0.5 * SHIPSIM_AIR_DENSITY * v_rw * v_rw * tv->wind.lateral_area * c[1] *
@@ -292,7 +292,7 @@ static void test_steady_heel_in_beam_wind(void **state)
   const double delta_gm = tv->config.particulars.mass * G * tv->config.particulars.gm_transverse;
   const double expected = 0.5 * asin(2.0 * moment / delta_gm);   /* Delta GM sin cos = M */
   print_message("      beam wind %.0f m/s: heel %.3f deg, expected %.3f deg (M %.3g N m)\n", wind,
-                heel / DEG, expected / DEG, moment);
+                heel / SHIPSIM_DEG, expected / SHIPSIM_DEG, moment);
   assert_near(heel, expected, 0.05 * expected);
   shipsim_session_destroy(&session);
 }
@@ -309,9 +309,9 @@ static void test_mean_drift_points_down_wave(void **state)
   shipsim_diagnostic diag;
   shipsim_seakeeping *sk = shipsim_seakeeping_create(&tv.config, mass, &diag);
   for (double period = 4.0; period <= 14.0; period += 2.0) {
-    const double w = 2.0 * PI / period, k = w * w / G;
+    const double w = 2.0 * SHIPSIM_PI / period, k = w * w / G;
     for (int deg = -180; deg < 180; deg += 5) {
-      const double chi = deg * DEG;
+      const double chi = deg * SHIPSIM_DEG;
       shipsim_wave_response r;
       shipsim_seakeeping_response(sk, w, k, chi, w, &r);
       const double along = r.drift[0] * cos(chi) + r.drift[1] * sin(chi);
@@ -336,7 +336,8 @@ static void test_mean_drift_points_down_wave(void **state)
     shipsim_session *session = start(&s);
     step(session, 300 * 50);
     const shipsim_vessel_motion m = motion_of(session);
-    const double down_wave_n = -cos(from[i] * DEG), down_wave_e = -sin(from[i] * DEG);
+    const double down_wave_n = -cos(from[i] * SHIPSIM_DEG);
+    const double down_wave_e = -sin(from[i] * SHIPSIM_DEG);
     const double along = m.low_frequency.eta[0] * down_wave_n + m.low_frequency.eta[1] * down_wave_e;
     const double across = -m.low_frequency.eta[0] * down_wave_e + m.low_frequency.eta[1] * down_wave_n;
     print_message("      waves from %03.0f: drifted %.2f m down-wave, %.2f m across\n", from[i],
@@ -404,10 +405,10 @@ static void test_wind_load_signs(void **state)
   const double eta[6] = {0, 0, 0, 0, 0, 0}, nu[6] = {0};
   double ahead[6], port[6], starboard[6], bow[6], bow_mirror[6];
   shipsim_wind_load(&w, 20.0, 0.0, eta, nu, ahead);           /* from north, heading north */
-  shipsim_wind_load(&w, 20.0, 270.0 * DEG, eta, nu, port);
-  shipsim_wind_load(&w, 20.0, 90.0 * DEG, eta, nu, starboard);
-  shipsim_wind_load(&w, 20.0, 315.0 * DEG, eta, nu, bow);     /* port bow */
-  shipsim_wind_load(&w, 20.0, 45.0 * DEG, eta, nu, bow_mirror);
+  shipsim_wind_load(&w, 20.0, 270.0 * SHIPSIM_DEG, eta, nu, port);
+  shipsim_wind_load(&w, 20.0, 90.0 * SHIPSIM_DEG, eta, nu, starboard);
+  shipsim_wind_load(&w, 20.0, 315.0 * SHIPSIM_DEG, eta, nu, bow);     /* port bow */
+  shipsim_wind_load(&w, 20.0, 45.0 * SHIPSIM_DEG, eta, nu, bow_mirror);
   assert_true(ahead[0] < 0.0);
   assert_near(ahead[1], 0.0, 1e-6);
   assert_true(port[1] > 0.0 && port[3] > 0.0);                /* pushed and heeled to starboard */
@@ -425,7 +426,7 @@ static void test_wind_load_signs(void **state)
   assert_near(own[0], same[0], 1e-9 * fabs(same[0]));
   /* C_Y at the beam is CD_t (container ship 0.90). */
   double c[4];
-  shipsim_wind_coefficients(&w, 90.0 * DEG, c);
+  shipsim_wind_coefficients(&w, 90.0 * SHIPSIM_DEG, c);
   assert_near(c[1], 0.90, 1e-12);
 }
 

@@ -18,14 +18,13 @@
 
 #include <cmocka.h>
 
+#include "shipsim/scalar_math.h"
 #include "shipsim/sensor_random.h"
 #include "shipsim/faults.h"
 #include "shipsim/sensors.h"
 #include "shipsim/session.h"
 #include "test_support.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define TICK_NS 20000000LL
 
 typedef struct truth_state {
@@ -38,7 +37,8 @@ static shipsim_sensor_truth truth_at(const truth_state *s, int64_t t)
   shipsim_sensor_truth truth = {.time_ns = t, .eta = s->eta, .nu = s->nu, .nu_dot = s->nu_dot,
                                 .wind_speed = s->wind_speed,
                                 .wind_direction = s->wind_direction,
-                                .origin_latitude = 60.0 * DEG, .origin_longitude = 5.0 * DEG};
+                                .origin_latitude = 60.0 * SHIPSIM_DEG,
+                                .origin_longitude = 5.0 * SHIPSIM_DEG};
   return truth;
 }
 
@@ -121,7 +121,7 @@ static void collect(uint64_t seed, double seconds, double *gnss_mean, double *gn
         s1 += e;
         s2 += e * e;
       } else if (s.kind == SHIPSIM_SENSOR_GYRO) {
-        double e = remainder(s.value.gyro.heading - 1.0, 2.0 * PI);
+        double e = remainder(s.value.gyro.heading - 1.0, 2.0 * SHIPSIM_PI);
         gn++;
         g2 += e * e;
       }
@@ -142,7 +142,7 @@ static void test_noise_and_determinism(void **state)
    * sqrt(0.15^2 + 0.35^2) = 0.38 m; over an hour the bias averages out to within ~0.2 m */
   assert_true(fabs(mean) < 0.25);
   assert_true(std > 0.2 && std < 0.55);
-  assert_true(gyro > 0.03 * DEG && gyro < 0.15 * DEG);
+  assert_true(gyro > 0.03 * SHIPSIM_DEG && gyro < 0.15 * SHIPSIM_DEG);
   collect(5, 10.0, &mean, &std, &gyro, &first_b);
   collect(6, 10.0, &mean, &std, &gyro, &first_c);
   assert_true(first_a == first_b);
@@ -164,7 +164,7 @@ static void test_wind_and_mru(void **state)
   shipsim_sensor_suite *suite = shipsim_sensor_suite_create(&c, &v.config, 1, 0);
   /* heading north at 5 m/s, wind 10 m/s from the east (090) */
   truth_state ts = {.eta = {0, 0, 0, 0, 0, 0}, .nu = {5.0, 0, 0, 0, 0, 0},
-                    .wind_speed = 10.0, .wind_direction = 90.0 * DEG};
+                    .wind_speed = 10.0, .wind_direction = 90.0 * SHIPSIM_DEG};
   shipsim_sensor_truth truth = truth_at(&ts, 0);
   shipsim_sensor_suite_step(suite, &truth);
   shipsim_sensor_sample s;
@@ -176,7 +176,7 @@ static void test_wind_and_mru(void **state)
       assert_true(fabs(s.value.wind.apparent_speed - sqrt(125.0)) < 1e-9);
       assert_true(fabs(s.value.wind.apparent_direction - atan2(10.0, 5.0)) < 1e-9);
       assert_true(fabs(s.value.wind.true_speed - 10.0) < 1e-9);
-      assert_true(fabs(s.value.wind.true_direction - 90.0 * DEG) < 1e-9);
+      assert_true(fabs(s.value.wind.true_direction - 90.0 * SHIPSIM_DEG) < 1e-9);
     }
     if (s.kind == SHIPSIM_SENSOR_MRU) {
       seen_mru = true;
@@ -253,7 +253,7 @@ static void test_faults(void **state)
   /* drift 0.1 m/s for 10 s: 1 m off the truth; quality falls to NORMAL */
   shipsim_sensor_suite_set_fault(suite, SHIPSIM_SENSOR_GNSS, 0, SHIPSIM_SENSOR_FAULT_DRIFT, 0.1, t);
   shipsim_sensor_suite_set_fault(suite, SHIPSIM_SENSOR_GYRO, 0, SHIPSIM_SENSOR_FAULT_DRIFT,
-                                 0.01 * DEG, t);
+                                 0.01 * SHIPSIM_DEG, t);
   const int64_t drift_start = t;
   step_until(suite, &ts, &t, drift_start + 10000000000LL, &g, &y);
   const double true_north = 50.0 + cos(0.3) * ax, true_east = sin(0.3) * ax;
@@ -261,7 +261,8 @@ static void test_faults(void **state)
   double expected = 0.1 * (double)(g.time_ns - drift_start) * 1e-9;
   assert_true(fabs(off - expected) < 1e-6);
   assert_int_equal(g.quality, SHIPSIM_QUALITY_NORMAL);
-  assert_true(fabs(y.value.gyro.heading - 0.3 - 0.01 * DEG * (double)(y.time_ns - drift_start) * 1e-9) < 1e-9);
+  assert_true(fabs(y.value.gyro.heading - 0.3 -
+                   0.01 * SHIPSIM_DEG * (double)(y.time_ns - drift_start) * 1e-9) < 1e-9);
 
   /* jump 20 m: DEGRADED */
   shipsim_sensor_suite_set_fault(suite, SHIPSIM_SENSOR_GNSS, 0, SHIPSIM_SENSOR_FAULT_JUMP, 20.0, t);

@@ -18,12 +18,10 @@
 #include <cmocka.h>
 
 #include "shipsim/authority.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/session.h"
 #include "test_assert.h"
 #include "test_support.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 typedef struct fixture {
   test_scenario scenario;
@@ -133,7 +131,7 @@ static void test_not_finite(void **state)
 static void test_out_of_range(void **state)
 {
   fixture *f = *state;
-  shipsim_helm_order o = rudder_order(36.0 * DEG);
+  shipsim_helm_order o = rudder_order(36.0 * SHIPSIM_DEG);
   expect_refused(f, &o, SHIPSIM_REFUSAL_OUT_OF_RANGE, "rudder_order");
   o = rudder_order(0.0);
   o.engine_count = 1;
@@ -155,10 +153,10 @@ static void test_out_of_range(void **state)
 static void test_unknown_vessel_and_station(void **state)
 {
   fixture *f = *state;
-  shipsim_helm_order o = rudder_order(5.0 * DEG);
+  shipsim_helm_order o = rudder_order(5.0 * SHIPSIM_DEG);
   o.vessel_id = "ghost";
   expect_refused(f, &o, SHIPSIM_REFUSAL_UNKNOWN_VESSEL, "vessel_id");
-  o = rudder_order(5.0 * DEG);
+  o = rudder_order(5.0 * SHIPSIM_DEG);
   o.station_id = "nobody";
   expect_refused(f, &o, SHIPSIM_REFUSAL_UNKNOWN_STATION, "station_id");
   o.station_id = "";
@@ -169,7 +167,7 @@ static void test_all_or_nothing(void **state)
 {
   fixture *f = *state;
   /* A good rudder order with a bad engine order: neither is applied. */
-  shipsim_helm_order o = rudder_order(10.0 * DEG);
+  shipsim_helm_order o = rudder_order(10.0 * SHIPSIM_DEG);
   o.engine_count = 1;
   o.engines[0] = (shipsim_engine_order){.propulsor = 0, .rpm = NAN};
   expect_refused(f, &o, SHIPSIM_REFUSAL_NOT_FINITE, "engines[0].rpm");
@@ -179,12 +177,12 @@ static void test_all_or_nothing(void **state)
 static void test_good_command_applied(void **state)
 {
   fixture *f = *state;
-  shipsim_helm_order o = rudder_order(-15.0 * DEG);
+  shipsim_helm_order o = rudder_order(-15.0 * SHIPSIM_DEG);
   o.command_id = 42;
   o.engine_count = 1;
   o.engines[0] = (shipsim_engine_order){.propulsor = 0, .use_telegraph = true, .telegraph_step = -1};
   assert_int_equal(shipsim_session_apply_helm(f->session, &o, "HelmCommand", NULL), SHIPSIM_OK);
-  assert_near(rudder_order_in_force(f), -15.0 * DEG, 1e-15);
+  assert_near(rudder_order_in_force(f), -15.0 * SHIPSIM_DEG, 1e-15);
   shipsim_vessel_state st;
   shipsim_vessel_get_state(shipsim_session_vessel(f->session, 0), &st);
   assert_near(st.actuators.propulsors[0].rpm_order, -60.0, 0.0);
@@ -243,7 +241,7 @@ static void test_stations(void **state)
   while (shipsim_session_pop_event(f->session, &e))
     alarm |= e.kind == SHIPSIM_EVENT_ALARM && strcmp(e.station_id, "dp-1") == 0;
   assert_true(alarm);
-  shipsim_helm_order o = rudder_order(1.0 * DEG);
+  shipsim_helm_order o = rudder_order(1.0 * SHIPSIM_DEG);
   o.station_id = "dp-1";
   expect_refused(f, &o, SHIPSIM_REFUSAL_UNKNOWN_STATION, "station_id");
 }
@@ -260,7 +258,7 @@ static void scripted_run(double rudder_deg, shipsim_vessel_state *out)
   take_control(s, "helm-1");
   for (int k = 0; k < 10000; k++) {
     if (k == 1000) {
-      shipsim_helm_order o = rudder_order(rudder_deg * DEG);
+      shipsim_helm_order o = rudder_order(rudder_deg * SHIPSIM_DEG);
       assert_int_equal(shipsim_session_apply_helm(s, &o, "HelmCommand", NULL), SHIPSIM_OK);
     }
     assert_int_equal(shipsim_session_step(s), SHIPSIM_OK);

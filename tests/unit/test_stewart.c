@@ -12,12 +12,11 @@
 
 #include <cmocka.h>
 
-#include "motion_math.h"
 #include "motion_test_support.h"
 #include "stewart.h"
 #include "test_assert.h"
+#include "shipsim/scalar_math.h"
 
-#define DEG SHIPSIM_MOTION_DEG
 #define ROUND_TRIP 1e-9
 
 static void neutral_pose_gives_neutral_lengths(void **state)
@@ -33,7 +32,7 @@ static void neutral_pose_gives_neutral_lengths(void **state)
     assert_near(lengths[i], 0.5 * (c->geometry.min_length + c->geometry.max_length), 5e-4);
   }
   /* and forward kinematics of those lengths, from a guess well off, is the neutral pose */
-  double q[6] = {0.05, -0.04, 0.03, 5 * DEG, -4 * DEG, 6 * DEG};
+  double q[6] = {0.05, -0.04, 0.03, 5 * SHIPSIM_DEG, -4 * SHIPSIM_DEG, 6 * SHIPSIM_DEG};
   assert_true(shipsim_stewart_forward(&c->geometry, lengths, q, 1e-13, 20) > 0);
   for (int k = 0; k < 6; k++)
     assert_near(q[k], 0.0, 1e-12);
@@ -128,7 +127,7 @@ static void round_trip_random_poses(void **state)
 static void jacobian_is_the_derivative(void **state)
 {
   const shipsim_platform_config *c = *state;
-  const double pose[6] = {0.05, -0.08, 0.04, 6 * DEG, -9 * DEG, 12 * DEG};
+  const double pose[6] = {0.05, -0.08, 0.04, 6 * SHIPSIM_DEG, -9 * SHIPSIM_DEG, 12 * SHIPSIM_DEG};
   double jacobian[36];
   shipsim_stewart_jacobian(&c->geometry, pose, jacobian);
   for (int k = 0; k < 6; k++) {

@@ -16,12 +16,10 @@
 #include <cmocka.h>
 
 #include "shipsim/rigid_body.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/vessel.h"
 #include "test_assert.h"
 #include "test_support.h"
-
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 
 static shipsim_vessel *make(test_vessel *tv, double rtol)
 {
@@ -96,7 +94,7 @@ static void test_heave_decay_period(void **state)
   const double d33 = tv.fossen.linear_damping[2][2];
   const double omega_n = sqrt(c33 / m33);
   const double zeta = d33 / (2.0 * sqrt(m33 * c33));
-  const double damped_period = 2.0 * PI / (omega_n * sqrt(1.0 - zeta * zeta));
+  const double damped_period = 2.0 * SHIPSIM_PI / (omega_n * sqrt(1.0 - zeta * zeta));
 
   shipsim_vessel *v = make(&tv, 1e-8);
   const double eta[6] = {0, 0, 0.5, 0, 0, 0};
@@ -109,8 +107,8 @@ static void test_heave_decay_period(void **state)
   tv.fossen.linear_damping[2][2] = 0.0;
   v = make(&tv, 1e-8);
   shipsim_vessel_set_state(v, 0.0, eta, NULL, NULL);
-  measured = measure_period(v, 2, 8.0 * 2.0 * PI / omega_n, 0.02);
-  assert_near(measured, 2.0 * PI / omega_n, 2.0 * PI / omega_n * 0.002);
+  measured = measure_period(v, 2, 8.0 * 2.0 * SHIPSIM_PI / omega_n, 0.02);
+  assert_near(measured, 2.0 * SHIPSIM_PI / omega_n, 2.0 * SHIPSIM_PI / omega_n * 0.002);
   shipsim_vessel_destroy(&v);
 }
 
@@ -124,9 +122,9 @@ static void test_roll_decay_period(void **state)
   const double m44 = p->mass * p->gyration[0] * p->gyration[0] + tv.fossen.added_mass[3][3];
   const double c44 = p->water_density * SHIPSIM_GRAVITY * (p->mass / p->water_density) *
                      p->gm_transverse;
-  const double period = 2.0 * PI * sqrt(m44 / c44);
+  const double period = 2.0 * SHIPSIM_PI * sqrt(m44 / c44);
   shipsim_vessel *v = make(&tv, 1e-8);
-  const double eta[6] = {0, 0, 0, 2.0 * DEG, 0, 0};
+  const double eta[6] = {0, 0, 0, 2.0 * SHIPSIM_DEG, 0, 0};
   shipsim_vessel_set_state(v, 0.0, eta, NULL, NULL);
   double measured = measure_period(v, 3, 6.0 * period, 0.02);
   /* small-angle period; at 2 deg the sin(phi)cos(phi) restoring lengthens it by < 0.1 % */
@@ -231,8 +229,8 @@ static void test_steering_gear_rate(void **state)
   test_vessel tv;
   test_vessel_init(&tv, true);
   shipsim_vessel *v = make(&tv, 1e-6);
-  shipsim_vessel_set_rudder_order(v, 0, 20.0 * DEG);
-  const double rate = tv.rudder.max_rate_deg_s * DEG, dt = 0.02;
+  shipsim_vessel_set_rudder_order(v, 0, 20.0 * SHIPSIM_DEG);
+  const double rate = tv.rudder.max_rate_deg_s * SHIPSIM_DEG, dt = 0.02;
   shipsim_vessel_state st;
   double previous = 0.0;
   for (int i = 1; i <= 600; i++) {
@@ -240,16 +238,16 @@ static void test_steering_gear_rate(void **state)
     shipsim_vessel_get_state(v, &st);
     double angle = st.actuators.rudders[0].angle;
     assert_true(angle - previous <= rate * dt * (1.0 + 1e-12));
-    double expected = fmin(20.0 * DEG, rate * dt * i);
+    double expected = fmin(20.0 * SHIPSIM_DEG, rate * dt * i);
     assert_near(angle, expected, 1e-9);
     previous = angle;
   }
-  assert_near(st.actuators.rudders[0].angle, 20.0 * DEG, 1e-12);
+  assert_near(st.actuators.rudders[0].angle, 20.0 * SHIPSIM_DEG, 1e-12);
   /* Orders beyond the gear's limit are held at the limit. */
-  shipsim_vessel_set_rudder_order(v, 0, 80.0 * DEG);
+  shipsim_vessel_set_rudder_order(v, 0, 80.0 * SHIPSIM_DEG);
   run(v, 60.0, dt);
   shipsim_vessel_get_state(v, &st);
-  assert_near(st.actuators.rudders[0].angle, 35.0 * DEG, 1e-12);
+  assert_near(st.actuators.rudders[0].angle, 35.0 * SHIPSIM_DEG, 1e-12);
   shipsim_vessel_destroy(&v);
 }
 
@@ -268,7 +266,7 @@ static void test_propeller_pushes_and_rudder_turns(void **state)
   assert_true(st.actuators.propulsors[0].thrust > 0.0);
   assert_true(st.actuators.propulsors[0].power > 0.0);
   /* Starboard helm turns the ship to starboard (positive yaw rate). */
-  shipsim_vessel_set_rudder_order(v, 0, 20.0 * DEG);
+  shipsim_vessel_set_rudder_order(v, 0, 20.0 * SHIPSIM_DEG);
   run(v, 60.0, 0.1);
   shipsim_vessel_get_state(v, &st);
   assert_true(st.nu[5] > 0.0);

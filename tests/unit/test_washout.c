@@ -19,9 +19,9 @@
 #include "motion_test_support.h"
 #include "test_assert.h"
 #include "washout.h"
+#include "shipsim/scalar_math.h"
 
 #define G SHIPSIM_MOTION_G
-#define DEG SHIPSIM_MOTION_DEG
 #define H 0.005
 
 typedef struct washout_run {
@@ -63,16 +63,16 @@ static void cue_of_a_ship_at_rest_is_one_g_up(void **state)
   assert_near(cue.specific_force[1], 0.0, 1e-15);
   assert_near(cue.specific_force[2], -G, 1e-15);
   /* heeled 10 deg, at rest: gravity now has a starboard component, felt as -g sin(phi) */
-  s.pose[3] = 10.0 * DEG;
+  s.pose[3] = 10.0 * SHIPSIM_DEG;
   assert_true(shipsim_cue_from_sample(&s, bridge, &cue));
-  assert_near(cue.specific_force[1], -G * sin(10.0 * DEG), 1e-12);
-  assert_near(cue.heave, 24.0 * (1.0 - cos(10.0 * DEG)), 1e-12);
+  assert_near(cue.specific_force[1], -G * sin(10.0 * SHIPSIM_DEG), 1e-12);
+  assert_near(cue.heave, 24.0 * (1.0 - cos(10.0 * SHIPSIM_DEG)), 1e-12);
   /* a steady turn at 5 m/s, 1 deg/s: the centripetal acceleration u r to starboard */
   memset(&s, 0, sizeof s);
   s.velocity[0] = 5.0;
-  s.velocity[5] = 1.0 * DEG;
+  s.velocity[5] = 1.0 * SHIPSIM_DEG;
   assert_true(shipsim_cue_from_sample(&s, bridge, &cue));
-  const double r = 1.0 * DEG;
+  const double r = 1.0 * SHIPSIM_DEG;
   assert_near(cue.specific_force[1], 5.0 * r, 1e-12);
   /* w x (w x r) of the bridge 60 m aft: r^2 60 m forward, towards the pivot */
   assert_near(cue.specific_force[0], r * r * 60.0, 1e-12);
@@ -122,14 +122,14 @@ static void steady_turn_washes_out(void **state)
 {
   const shipsim_platform_config *c = *state;
   /* 5 m/s, turning at 1 deg/s for three minutes (a turning circle of 570 m) */
-  const double rate = 1.0 * DEG;
+  const double rate = 1.0 * SHIPSIM_DEG;
   shipsim_cue cue;
   shipsim_cue_at_rest(&cue);
   cue.angular_velocity[2] = rate;
   cue.specific_force[1] = 5.0 * rate;
   washout_run r;
   run_sustained(&c->washout, &cue, 180.0, &r);
-  assert_true(r.peak[5] > 0.2 * DEG);       /* the turn was felt */
+  assert_true(r.peak[5] > 0.2 * SHIPSIM_DEG); /* the turn was felt */
   assert_near(r.pose[5], 0.0, 1e-4);        /* yaw back at neutral */
   assert_near(r.pose[1], 0.0, 1e-3);        /* sway back at neutral */
   /* the centripetal specific force stays, as a roll tilt to port */

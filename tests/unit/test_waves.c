@@ -22,12 +22,11 @@
 
 #include <cmocka.h>
 
+#include "shipsim/scalar_math.h"
 #include "shipsim/waves.h"
 #include "spectral_analysis.h"
 #include "test_assert.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define G 9.81
 
 static shipsim_sea_system_config sea(shipsim_wave_spectrum spectrum, double hs, double tp)
@@ -123,9 +122,9 @@ static void test_regular_wave(void **state)
   assert_int_equal(shipsim_wave_field_count(f), 1);
   const shipsim_wave_component *c = shipsim_wave_field_components(f);
   assert_near(c->amplitude, 1.0, 1e-15);
-  assert_near(c->omega, 2.0 * PI / 4.5, 1e-15);
+  assert_near(c->omega, 2.0 * SHIPSIM_PI / 4.5, 1e-15);
   assert_near(c->wavenumber, c->omega * c->omega / G, 1e-15);
-  assert_near(c->direction, PI, 1e-15);   /* from north: travelling south */
+  assert_near(c->direction, SHIPSIM_PI, 1e-15);   /* from north: travelling south */
   double hs, tp;
   measure(f, 0.0, 0.0, &hs, &tp);
   assert_near(hs / 4.0 * 2.0 * sqrt(2.0), 2.0, 0.01);   /* H = 2 sqrt(2) sigma */
@@ -154,7 +153,7 @@ static void test_wind_sea_and_swell(void **state)
   double m0 = 0.0;
   for (unsigned i = SHIPSIM_DEFAULT_WAVE_COMPONENTS; i < 2 * SHIPSIM_DEFAULT_WAVE_COMPONENTS; i++) {
     m0 += 0.5 * c[i].amplitude * c[i].amplitude;
-    assert_near(c[i].direction, 20.0 * DEG, 1e-12);
+    assert_near(c[i].direction, 20.0 * SHIPSIM_DEG, 1e-12);
   }
   assert_near(4.0 * sqrt(m0), 2.0, 1e-9);
   shipsim_wave_field_destroy(&f);
@@ -169,15 +168,16 @@ static void test_spreading_integrates_to_one(void **state)
     const int n = 20000;
     double sum = 0.0, first = 0.0;
     for (int i = 0; i < n; i++) {
-      const double theta = -PI + (i + 0.5) * 2.0 * PI / n;
+      const double theta = -SHIPSIM_PI + (i + 0.5) * 2.0 * SHIPSIM_PI / n;
       const double d = shipsim_wave_spreading(s, theta);
-      sum += d * 2.0 * PI / n;
-      first += d * cos(theta) * 2.0 * PI / n;
+      sum += d * 2.0 * SHIPSIM_PI / n;
+      first += d * cos(theta) * 2.0 * SHIPSIM_PI / n;
     }
     assert_near(sum, 1.0, 1e-7);
     assert_near(first, s / (s + 1.0), 1e-7);   /* E[cos theta] of cos-2s */
     assert_near(shipsim_wave_spreading(s, 0.3), shipsim_wave_spreading(s, -0.3), 1e-15);
-    assert_near(shipsim_wave_spreading(s, 0.3 + 2.0 * PI), shipsim_wave_spreading(s, 0.3), 1e-12);
+    assert_near(shipsim_wave_spreading(s, 0.3 + 2.0 * SHIPSIM_PI), shipsim_wave_spreading(s, 0.3),
+                1e-12);
   }
 }
 
@@ -190,7 +190,7 @@ static void test_realised_directions_follow_spreading(void **state)
   s.components = 1000;
   shipsim_wave_field *f = make(&s, 1, 0.0, 17);
   const shipsim_wave_component *c = shipsim_wave_field_components(f);
-  const double mean = (300.0 - 180.0) * DEG;   /* travelling towards */
+  const double mean = (300.0 - 180.0) * SHIPSIM_DEG;   /* travelling towards */
   double first = 0.0, sine = 0.0;
   for (unsigned i = 0; i < 1000; i++) {
     first += cos(c[i].direction - mean) / 1000.0;
@@ -238,7 +238,7 @@ static void test_layout_does_not_repeat(void **state)
   const double d_omega = (omega[n - 1] - omega[0]) / (n - 1);
   for (unsigned i = 0; i < n; i++)
     equal[i] = omega[0] + i * d_omega;
-  assert_true(autocorrelation(c, n, equal, 2.0 * PI / d_omega) > 0.99);
+  assert_true(autocorrelation(c, n, equal, 2.0 * SHIPSIM_PI / d_omega) > 0.99);
   free(omega);
   free(equal);
   shipsim_wave_field_destroy(&f);
@@ -281,7 +281,7 @@ static void test_same_seed_same_sea(void **state)
 static void test_dispersion(void **state)
 {
   (void)state;
-  const double omega = 2.0 * PI / 8.0;
+  const double omega = 2.0 * SHIPSIM_PI / 8.0;
   assert_near(shipsim_wave_number(omega, 0.0), omega * omega / G, 1e-15);
   static const double depths[] = {2.0, 10.0, 30.0, 100.0};
   for (size_t i = 0; i < 4; i++) {
@@ -290,25 +290,25 @@ static void test_dispersion(void **state)
     assert_true(k >= omega * omega / G);   /* shorter in shallow water */
   }
   /* Shallow-water limit: c = sqrt(g h). */
-  const double slow = 2.0 * PI / 60.0, k = shipsim_wave_number(slow, 1.0);
+  const double slow = 2.0 * SHIPSIM_PI / 60.0, k = shipsim_wave_number(slow, 1.0);
   assert_near(slow / k, sqrt(G * 1.0), 0.01 * sqrt(G));
 }
 
 static void test_encounter_doppler(void **state)
 {
   (void)state;
-  const double omega = 2.0 * PI / 6.0, k = omega * omega / G, u = 5.0;
+  const double omega = 2.0 * SHIPSIM_PI / 6.0, k = omega * omega / G, u = 5.0;
   /* Ship heading north at 5 m/s. Head seas travel south, following seas north. */
-  const double head = shipsim_encounter_frequency(omega, k, u, 0.0, PI);
+  const double head = shipsim_encounter_frequency(omega, k, u, 0.0, SHIPSIM_PI);
   const double following = shipsim_encounter_frequency(omega, k, u, 0.0, 0.0);
-  const double beam = shipsim_encounter_frequency(omega, k, u, 0.0, 0.5 * PI);
+  const double beam = shipsim_encounter_frequency(omega, k, u, 0.0, 0.5 * SHIPSIM_PI);
   assert_near(head, omega + omega * omega * u / G, 1e-12);
   assert_near(following, omega - omega * omega * u / G, 1e-12);
   assert_near(beam, omega, 1e-12);
   assert_true(head > omega && following < omega);
   /* At 45 deg off the bow: omega + k U cos(45 deg). */
-  assert_near(shipsim_encounter_frequency(omega, k, u, 0.0, PI + 0.25 * PI),
-              omega + k * u * cos(0.25 * PI), 1e-12);
+  assert_near(shipsim_encounter_frequency(omega, k, u, 0.0, SHIPSIM_PI + 0.25 * SHIPSIM_PI),
+              omega + k * u * cos(0.25 * SHIPSIM_PI), 1e-12);
 }
 
 static void expect_refused(shipsim_sea_system_config s, double depth, const char *field,
