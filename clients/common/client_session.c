@@ -6,6 +6,29 @@
 
 #include "client_dds.h"
 
+bool shipsim_client_take_status(dds_entity_t reader, shipsim_SimulationStatus *status,
+                                bool *have)
+{
+  bool came = false;
+  shipsim_SimulationStatus fresh;
+  void *samples[1] = {&fresh};
+  dds_sample_info_t info;
+  memset(&fresh, 0, sizeof fresh);
+  while (dds_take(reader, samples, &info, 1, 1) > 0) {
+    if (!info.valid_data) {
+      shipsim_SimulationStatus_free(&fresh, DDS_FREE_CONTENTS);
+      memset(&fresh, 0, sizeof fresh);
+      continue;
+    }
+    if (*have)
+      shipsim_SimulationStatus_free(status, DDS_FREE_CONTENTS);
+    *status = fresh;
+    *have = came = true;
+    memset(&fresh, 0, sizeof fresh);
+  }
+  return came;
+}
+
 bool shipsim_client_wait_status(dds_entity_t reader, double timeout, shipsim_station_link *link,
                                 shipsim_SimulationStatus *out)
 {
@@ -13,23 +36,7 @@ bool shipsim_client_wait_status(dds_entity_t reader, double timeout, shipsim_sta
   bool have = false;
   memset(out, 0, sizeof *out);
   do {
-    shipsim_SimulationStatus fresh;
-    void *samples[1] = {&fresh};
-    dds_sample_info_t info;
-    memset(&fresh, 0, sizeof fresh);
-    while (dds_take(reader, samples, &info, 1, 1) > 0) {
-      if (!info.valid_data) {
-        shipsim_SimulationStatus_free(&fresh, DDS_FREE_CONTENTS);
-        memset(&fresh, 0, sizeof fresh);
-        continue;
-      }
-      if (have)
-        shipsim_SimulationStatus_free(out, DDS_FREE_CONTENTS);
-      *out = fresh;
-      have = true;
-      memset(&fresh, 0, sizeof fresh);
-    }
-    if (have)
+    if (shipsim_client_take_status(reader, out, &have))
       return true;
     if (link != NULL)
       shipsim_station_link_heartbeat(link, 0, false);

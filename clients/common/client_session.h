@@ -16,6 +16,16 @@
 #include "shipsim/protocol.h"
 
 /*
+ * Take every SimulationStatus waiting on `reader` (a reader of
+ * shipsim_topic_simulation_status) and keep the newest valid one in *status; the sample
+ * *status held is freed first when *have is true. Returns true if a valid sample came
+ * (*have is then true). The caller frees *status (shipsim_SimulationStatus_free(status,
+ * DDS_FREE_CONTENTS)) once *have.
+ */
+bool shipsim_client_take_status(dds_entity_t reader, shipsim_SimulationStatus *status,
+                                bool *have);
+
+/*
  * Wait up to timeout seconds for the server's SimulationStatus on `reader` (a reader of
  * shipsim_topic_simulation_status), sending the link's heartbeats meanwhile (link may be
  * NULL). On true *out holds the newest sample (free with shipsim_SimulationStatus_free(out,

@@ -15,6 +15,7 @@
 
 #include "client_dds.h"
 #include "client_options.h"
+#include "client_session.h"
 #include "client_station.h"
 #include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
@@ -181,24 +182,9 @@ static void take_state(view *v, dds_entity_t reader)
 
 static void take_status(view *v, dds_entity_t reader)
 {
-  shipsim_SimulationStatus fresh;
-  void *samples[1] = {&fresh};
-  dds_sample_info_t info;
-  memset(&fresh, 0, sizeof fresh);
-  while (dds_take(reader, samples, &info, 1, 1) > 0) {
-    if (!info.valid_data) {
-      shipsim_SimulationStatus_free(&fresh, DDS_FREE_CONTENTS);
-      memset(&fresh, 0, sizeof fresh);
-      continue;
-    }
-    if (v->have_status)
-      shipsim_SimulationStatus_free(&v->status, DDS_FREE_CONTENTS);
-    v->status = fresh;
-    v->have_status = true;
-    if (v->common.vessel_id == NULL && fresh.own_vessel_id != NULL)
-      snprintf(v->own_vessel, sizeof v->own_vessel, "%s", fresh.own_vessel_id);
-    memset(&fresh, 0, sizeof fresh);
-  }
+  if (shipsim_client_take_status(reader, &v->status, &v->have_status) &&
+      v->common.vessel_id == NULL && v->status.own_vessel_id != NULL)
+    snprintf(v->own_vessel, sizeof v->own_vessel, "%s", v->status.own_vessel_id);
 }
 
 int main(int argc, char **argv)
