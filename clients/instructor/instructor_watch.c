@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "client_dds.h"
+#include "client_session.h"
 #include "instructor.h"
 #include "shipsim/topics.h"
 
@@ -15,29 +16,14 @@
 #define SETTLE_S 0.5      /* after the first status: time for the latched topics to arrive */
 
 typedef struct view {
+  shipsim_station_link *link;
+  dds_entity_t status_reader, authority_reader;
   shipsim_SimulationStatus *status;
   shipsim_ControlAuthority authority[MAX_VESSELS];
   unsigned authority_count;
   char events[EVENT_LINES][240];
   unsigned event_count;
 } view;
-
-static void take_status(dds_entity_t reader, shipsim_SimulationStatus *status)
-{
-  shipsim_SimulationStatus fresh;
-  void *samples[1] = {&fresh};
-  dds_sample_info_t info;
-  memset(&fresh, 0, sizeof fresh);
-  while (dds_take(reader, samples, &info, 1, 1) > 0) {
-    if (info.valid_data) {
-      shipsim_SimulationStatus_free(status, DDS_FREE_CONTENTS);
-      *status = fresh;
-    } else {
-      shipsim_SimulationStatus_free(&fresh, DDS_FREE_CONTENTS);
-    }
-    memset(&fresh, 0, sizeof fresh);
-  }
-}
 
 static void take_authority(dds_entity_t reader, view *v)
 {
@@ -218,31 +204,45 @@ static void release(view *v)
   v->authority_count = 0;
 }
 
-/* Let the latched topics (authority, recent events) arrive, keeping the station alive. */
-static void settle(dds_entity_t authority_reader, dds_entity_t status_reader,
-                   shipsim_station_link *link, view *v)
+/* Take what has come: the newest status, each vessel's authority, the events. */
+static void take_all(view *v)
 {
+  bool have = true;
+  shipsim_client_take_status(v->status_reader, v->status, &have);
+  take_authority(v->authority_reader, v);
+  shipsim_station_link_take_events(v->link, remember_event, v);
+}
+
+/*
+ * A view of *status (kept up to date from status_reader): reads ControlAuthority and lets
+ * the latched topics (authority, recent events) arrive for SETTLE_S, keeping the station
+ * alive. Returns false if the reader cannot be created.
+ */
+static bool open_view(view *v, dds_entity_t participant, shipsim_station_link *link,
+                      dds_entity_t status_reader, shipsim_SimulationStatus *status)
+{
+  memset(v, 0, sizeof *v);
+  v->link = link;
+  v->status_reader = status_reader;
+  v->status = status;
+  v->authority_reader = shipsim_reader_create(participant, &shipsim_topic_control_authority, NULL);
+  if (v->authority_reader < 0)
+    return false;
   const double end = shipsim_client_now() + SETTLE_S;
   while (shipsim_client_now() < end) {
     shipsim_station_link_heartbeat(link, 0, false);
-    take_status(status_reader, v->status);
-    take_authority(authority_reader, v);
-    shipsim_station_link_take_events(link, remember_event, v);
+    take_all(v);
     shipsim_client_sleep(0.02);
   }
+  return true;
 }
 
 int instructor_stations(dds_entity_t participant, shipsim_station_link *link,
                         dds_entity_t status_reader, shipsim_SimulationStatus *status)
 {
   view v;
-  memset(&v, 0, sizeof v);
-  v.status = status;
-  dds_entity_t authority_reader =
-      shipsim_reader_create(participant, &shipsim_topic_control_authority, NULL);
-  if (authority_reader < 0)
+  if (!open_view(&v, participant, link, status_reader, status))
     return 1;
-  settle(authority_reader, status_reader, link, &v);
   print_stations(&v, true);
   release(&v);
   return 0;
@@ -253,20 +253,13 @@ int instructor_watch(dds_entity_t participant, shipsim_station_link *link,
                      volatile int *stop)
 {
   view v;
-  memset(&v, 0, sizeof v);
-  v.status = status;
-  dds_entity_t authority_reader =
-      shipsim_reader_create(participant, &shipsim_topic_control_authority, NULL);
-  if (authority_reader < 0)
+  if (!open_view(&v, participant, link, status_reader, status))
     return 1;
-  settle(authority_reader, status_reader, link, &v);
   const bool tty = isatty(STDOUT_FILENO) != 0;
   double next = 0.0;
   while (!*stop) {
     shipsim_station_link_heartbeat(link, status->sim_time_ns, false);
-    take_status(status_reader, status);
-    take_authority(authority_reader, &v);
-    shipsim_station_link_take_events(link, remember_event, &v);
+    take_all(&v);
     const double now = shipsim_client_now();
     if (now >= next) {
       if (tty && !once)
