@@ -25,13 +25,15 @@ target_link_libraries(shipsim_dp_sim PUBLIC shipsim_dp shipsim_core shipsim_conf
                       PRIVATE shipsim_warnings)
 
 # The program: dp_main.c dispatches; dp_station_main.c is the station (its DDS side),
-# dp_view.c the ncurses view, dp_bench.c and dp_tune.c the in-process sub-commands.
+# dp_view.c the ncurses view, dp_bench.c and dp_tune.c the in-process sub-commands,
+# dp_gain_options.c and dp_run_options.c the options they share.
 add_executable(shipsim-dp
   dp_main.c
   dp_station_main.c
   dp_view.c
   dp_bench.c
   dp_tune.c
-  dp_gain_options.c)
+  dp_gain_options.c
+  dp_run_options.c)
 target_link_libraries(shipsim-dp PRIVATE shipsim_dp_sim shipsim_client PkgConfig::NCURSES
                       shipsim_warnings)

@@ -35,47 +35,25 @@ static const char usage[] =
     "wind with NORSOK gusts and current all come from D (default 0: north); the vessel\n"
     "heads H (default: into them, = D). Exit 0, 1 (run failed), 2 (bad usage).\n";
 
-struct shipsim_vessel_config *shipsim_dp_load_vessel(const char *program, const char *name,
-                                                     char *path, unsigned size)
-{
-  if (shipsim_dp_find_vessel(name, path, size) != SHIPSIM_OK) {
-    fprintf(stderr, "%s: no vessel '%s' (a file, or a name under config/vessels)\n", program,
-            name);
-    return NULL;
-  }
-  shipsim_vessel_config *v = NULL;
-  shipsim_diagnostic d;
-  if (shipsim_config_load_vessel(path, &v, &d) != SHIPSIM_OK) {
-    char message[1024];
-    shipsim_diagnostic_format(&d, message, sizeof message);
-    fprintf(stderr, "%s: %s\n", program, message);
-    return NULL;
-  }
-  return v;
-}
-
 int shipsim_dp_bench_main(int argc, char **argv)
 {
-  const char *vessel_name = "osv";
+  shipsim_dp_run_options run;
+  shipsim_dp_run_options_init(&run);
   double hs = 0.0, tp = 8.0, wind = 0.0, current = 0.0, minutes = 30.0, direction = 0.0;
   double warmup = 120.0;
   bool gusts = true;
   double heading = NAN;
-  long fail = -1, seed = 1;
-  bool json = false, feedforward = true;
+  long fail = -1;
+  bool feedforward = true;
   shipsim_dp_controller_gains gains;
   shipsim_dp_reference_limits reference;
   shipsim_dp_controller_gains_default(&gains);
   shipsim_dp_reference_limits_default(&reference);
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
-    if (shipsim_dp_gain_option(PROGRAM, argc, argv, &i, &gains, &reference)) {
+    if (shipsim_dp_gain_option(PROGRAM, argc, argv, &i, &gains, &reference) ||
+        shipsim_dp_run_option(PROGRAM, usage, argc, argv, &i, &run)) {
       continue;
-    } else if (strcmp(a, "--help") == 0) {
-      fputs(usage, stdout);
-      return SHIPSIM_EXIT_OK;
-    } else if (strcmp(a, "--vessel") == 0) {
-      vessel_name = shipsim_option_value(PROGRAM, argc, argv, &i);
     } else if (strcmp(a, "--hs") == 0) {
       hs = shipsim_parse_double(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 0, 20);
     } else if (strcmp(a, "--tp") == 0) {
@@ -96,19 +74,16 @@ int shipsim_dp_bench_main(int argc, char **argv)
       warmup = shipsim_parse_double(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 0, 3600);
     } else if (strcmp(a, "--fail-thruster") == 0) {
       fail = shipsim_parse_long(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 0, 7);
-    } else if (strcmp(a, "--seed") == 0) {
-      seed = shipsim_parse_long(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 0, 1L << 30);
     } else if (strcmp(a, "--no-wind-feedforward") == 0) {
       feedforward = false;
-    } else if (strcmp(a, "--json") == 0) {
-      json = true;
     } else {
       fprintf(stderr, "%s: unknown option '%s'\n%s", PROGRAM, a, usage);
       return SHIPSIM_EXIT_USAGE;
     }
   }
   char path[1024];
-  shipsim_vessel_config *vessel = shipsim_dp_load_vessel(PROGRAM, vessel_name, path, sizeof path);
+  shipsim_vessel_config *vessel =
+      shipsim_dp_load_vessel(PROGRAM, run.vessel_name, path, sizeof path);
   if (vessel == NULL)
     return SHIPSIM_EXIT_USAGE;
   if (fail >= (long)vessel->propulsor_count) {
@@ -123,7 +98,7 @@ int shipsim_dp_bench_main(int argc, char **argv)
       .vessel = vessel,
       .weather = {.hs = hs, .tp = tp, .wind_speed = wind, .current_speed = current,
                   .direction = direction * SHIPSIM_DEG, .gusts = gusts},
-      .heading = heading * SHIPSIM_DEG, .seed = (uint64_t)seed, .gains = &gains,
+      .heading = heading * SHIPSIM_DEG, .seed = (uint64_t)run.seed, .gains = &gains,
       .reference = &reference, .wind_feedforward = feedforward};
   shipsim_dp_keeping_result r;
   char error[256] = "";
@@ -135,7 +110,7 @@ int shipsim_dp_bench_main(int argc, char **argv)
   }
   shipsim_dp_model model;
   shipsim_dp_model_from_vessel(vessel, &model);
-  if (json) {
+  if (run.json) {
     printf("{\"vessel\": \"%s\", \"vessel_file\": \"%s\", \"hs_m\": %g, \"tp_s\": %g, "
            "\"wind_mps\": %g, \"gusts\": %s, \"current_mps\": %g, "
            "\"direction_deg\": %g, \"heading_deg\": %g, \"minutes\": %g, \"warmup_s\": %g, "
@@ -145,7 +120,7 @@ int shipsim_dp_bench_main(int argc, char **argv)
            "\"saturated_fraction\": %.4f, \"alarms_raised\": %u, \"cpu_s\": %.2f, "
            "\"thruster_utilisation\": [",
            vessel->name, path, hs, tp, wind, gusts ? "true" : "false", current, direction, heading,
-           minutes, warmup, fail, seed,
+           minutes, warmup, fail, run.seed,
            feedforward ? "true" : "false", r.footprint_p95, r.footprint_lf_p95,
            r.heading_p95 / SHIPSIM_DEG, r.heading_lf_p95 / SHIPSIM_DEG,
            r.max_excursion, r.saturated_fraction, r.alarms_raised, r.wall);

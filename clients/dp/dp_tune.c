@@ -204,37 +204,31 @@ static void print_results(const char *title, const double genome[GENES], double 
 
 int shipsim_dp_tune_main(int argc, char **argv)
 {
-  const char *vessel_name = "osv";
-  long population = 16, generations = 10, seed = 1;
+  shipsim_dp_run_options run;
+  shipsim_dp_run_options_init(&run);
+  long population = 16, generations = 10;
   double duration = 250.0;
-  bool json = false;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
-    if (strcmp(a, "--help") == 0) {
-      fputs(usage, stdout);
-      return SHIPSIM_EXIT_OK;
-    } else if (strcmp(a, "--vessel") == 0) {
-      vessel_name = shipsim_option_value(PROGRAM, argc, argv, &i);
+    if (shipsim_dp_run_option(PROGRAM, usage, argc, argv, &i, &run)) {
+      continue;
     } else if (strcmp(a, "--population") == 0) {
       population = shipsim_parse_long(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 4, MAX_POPULATION);
     } else if (strcmp(a, "--generations") == 0) {
       generations = shipsim_parse_long(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 0, 1000);
     } else if (strcmp(a, "--duration") == 0) {
       duration = shipsim_parse_double(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 60, 3600);
-    } else if (strcmp(a, "--seed") == 0) {
-      seed = shipsim_parse_long(PROGRAM, a, shipsim_option_value(PROGRAM, argc, argv, &i), 0, 1L << 30);
-    } else if (strcmp(a, "--json") == 0) {
-      json = true;
     } else {
       fprintf(stderr, "%s: unknown option '%s'\n%s", PROGRAM, a, usage);
       return SHIPSIM_EXIT_USAGE;
     }
   }
   char path[1024];
-  shipsim_vessel_config *vessel = shipsim_dp_load_vessel(PROGRAM, vessel_name, path, sizeof path);
+  shipsim_vessel_config *vessel =
+      shipsim_dp_load_vessel(PROGRAM, run.vessel_name, path, sizeof path);
   if (vessel == NULL)
     return SHIPSIM_EXIT_USAGE;
-  tuner t = {.vessel = vessel, .duration = duration, .seed = (uint64_t)seed, .largest = 0};
+  tuner t = {.vessel = vessel, .duration = duration, .seed = (uint64_t)run.seed, .largest = 0};
   shipsim_dp_model model;
   shipsim_dp_model_from_vessel(vessel, &model);
   for (unsigned k = 1; k < model.thruster_count; k++)
@@ -254,7 +248,7 @@ int shipsim_dp_tune_main(int argc, char **argv)
   }
 
   shipsim_sensor_rng rng;
-  shipsim_sensor_rng_seed(&rng, shipsim_sensor_rng_derive((uint64_t)seed, 7, 7, 7));
+  shipsim_sensor_rng_seed(&rng, shipsim_sensor_rng_derive((uint64_t)run.seed, 7, 7, 7));
   double pop[MAX_POPULATION][GENES], next[MAX_POPULATION][GENES];
   double fit[MAX_POPULATION], next_fit[MAX_POPULATION];
   const int n = (int)population;
@@ -299,7 +293,7 @@ int shipsim_dp_tune_main(int argc, char **argv)
     }
     memcpy(pop, next, sizeof pop);
     memcpy(fit, next_fit, sizeof fit);
-    if (!json) {
+    if (!run.json) {
       double best = fit[0];
       for (int i = 1; i < n; i++)
         best = fmin(best, fit[i]);
@@ -313,10 +307,10 @@ int shipsim_dp_tune_main(int argc, char **argv)
   const double j1 = evaluate(&t, pop[best], after);
   const double elapsed = cpu_seconds() - start;
 
-  if (json) {
+  if (run.json) {
     printf("{\"vessel\": \"%s\", \"vessel_file\": \"%s\", \"population\": %ld, \"generations\": %ld, "
            "\"seed\": %ld, \"duration_s\": %g, \"evaluations\": %u, \"cpu_s\": %.1f, ",
-           vessel->name, path, population, generations, seed, duration, t.evaluations, elapsed);
+           vessel->name, path, population, generations, run.seed, duration, t.evaluations, elapsed);
     print_results("before", start_genome, j0, before, true);
     printf(", ");
     print_results("after", pop[best], j1, after, true);
