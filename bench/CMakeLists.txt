@@ -10,5 +10,5 @@ add_executable(bench_motion bench_motion.c)
 target_link_libraries(bench_motion PRIVATE shipsim_motion shipsim_client shipsim_warnings)
 # helm_latency: helm command -> first VesselState carrying it (bench/helm_latency.sh).
 add_executable(helm_latency helm_latency.c)
-target_link_libraries(helm_latency PRIVATE shipsim_client ${MATH_LIBRARY} shipsim_warnings)
+target_link_libraries(helm_latency PRIVATE shipsim_probe_station ${MATH_LIBRARY} shipsim_warnings)
 set_target_properties(helm_latency PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -22,7 +22,7 @@
 #include "client_dds.h"
 #include "client_options.h"
 #include "client_session.h"
-#include "client_station.h"
+#include "probe_station.h"
 #include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
@@ -85,40 +85,25 @@ int main(int argc, char **argv)
       return SHIPSIM_EXIT_USAGE;
     }
   }
-  dds_entity_t participant = shipsim_client_participant(common.domain, common.dds_config);
-  if (participant < 0)
+  probe_station probe;
+  if (!probe_station_join(&probe, program, &common, true))
     return SHIPSIM_EXIT_FAILURE;
-  dds_entity_t status_reader =
-      shipsim_reader_create(participant, &shipsim_topic_simulation_status, NULL);
-  dds_entity_t state_reader = shipsim_reader_create(participant, &shipsim_topic_vessel_state, NULL);
-  dds_entity_t helm = shipsim_writer_create(participant, &shipsim_topic_helm_command);
-  dds_entity_t control = shipsim_writer_create(participant, &shipsim_topic_control_request);
-  dds_entity_t waitset = dds_create_waitset(participant);
-  shipsim_station_link *link =
-      shipsim_station_link_create(participant, common.station_id, "helm", "", false);
-  shipsim_SimulationStatus status;
-  if (status_reader < 0 || state_reader < 0 || helm < 0 || control < 0 || waitset < 0 ||
-      link == NULL || !shipsim_client_wait_status(status_reader, 10.0, link, &status)) {
+  shipsim_station_link *link = probe.link;
+  const char *vessel = probe.vessel;
+  const double tick = probe.tick_period;
+  dds_entity_t waitset = dds_create_waitset(probe.participant);
+  if (waitset < 0) {
     fprintf(stderr, "%s: no server on domain %d\n", program, common.domain);
     return SHIPSIM_EXIT_FAILURE;
   }
-  dds_waitset_attach(waitset, dds_create_readcondition(state_reader, DDS_ANY_STATE), 0);
-  char vessel[64];
-  snprintf(vessel, sizeof vessel, "%s", status.own_vessel_id);
-  const double tick = status.tick_period;
-  shipsim_SimulationStatus_free(&status, DDS_FREE_CONTENTS);
-  if (!shipsim_station_link_wait_joined(link, 10.0, NULL, NULL) ||
-      !shipsim_client_wait_matched(helm, 10.0, link) ||
-      !shipsim_client_wait_matched(control, 10.0, link)) {
-    fprintf(stderr, "%s: the server did not take the station in\n", program);
-    return SHIPSIM_EXIT_FAILURE;
-  }
+  dds_waitset_attach(waitset, dds_create_readcondition(probe.state_reader, DDS_ANY_STATE), 0);
   uint64_t request_id = shipsim_station_link_next_command_id(link);
-  shipsim_ControlRequest r = {.vessel_id = vessel, .station_id = (char *)common.station_id,
+  shipsim_ControlRequest r = {.vessel_id = probe.vessel, .station_id = (char *)common.station_id,
                               .schema_version = shipsim_SCHEMA_VERSION,
                               .command_id = request_id, .action = shipsim_CONTROL_REQUEST,
                               .group = "steering", .target_station = ""};
-  shipsim_client_answer a = shipsim_client_command(link, control, &r, request_id, 5.0, NULL, NULL);
+  shipsim_client_answer a =
+      shipsim_client_command(link, probe.control_writer, &r, request_id, 5.0, NULL, NULL);
   if (!a.applied) {
     fprintf(stderr, "%s: no control of steering: %s\n", program, a.text);
     return SHIPSIM_EXIT_FAILURE;
@@ -129,12 +114,7 @@ int main(int argc, char **argv)
   unsigned done = 0, lost = 0;
   unsigned seed = 12345u;
   shipsim_HelmCommand c;
-  memset(&c, 0, sizeof c);
-  c.vessel_id = vessel;
-  c.station_id = (char *)common.station_id;
-  c.schema_version = shipsim_SCHEMA_VERSION;
-  c.steering_valid = true;
-  c.steering_mode = shipsim_STEERING_FOLLOW_UP;
+  probe_station_helm_command(&probe, &c);
   for (unsigned k = 0; k < count; k++) {
     seed = seed * 1103515245u + 12345u;
     shipsim_client_sleep((double)(seed >> 16 & 0x7fff) / 32768.0 * 0.025);
@@ -142,8 +122,9 @@ int main(int argc, char **argv)
     c.command_id = shipsim_station_link_next_command_id(link);
     c.rudder_order = ((double)(k % 20) - 9.5) * SHIPSIM_DEG; /* never the one before */
     const double written = shipsim_client_now();
-    dds_write(helm, &c);
-    const double seen = wait_for_order(state_reader, waitset, vessel, c.rudder_order, 2.0, link);
+    dds_write(probe.helm_writer, &c);
+    const double seen =
+        wait_for_order(probe.state_reader, waitset, vessel, c.rudder_order, 2.0, link);
     if (seen < 0.0) {
       lost++;
       continue;
@@ -163,7 +144,6 @@ int main(int argc, char **argv)
          percentile(latency, done, 0.99) * 1e3, latency[done - 1] * 1e3, (tick + 0.001) * 1e3,
          percentile(latency, done, 0.99) <= tick + 0.001 ? "met" : "NOT met");
   free(latency);
-  shipsim_station_link_destroy(&link);
-  dds_delete(participant);
+  probe_station_leave(&probe);
   return SHIPSIM_EXIT_OK;
 }

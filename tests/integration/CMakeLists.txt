@@ -98,9 +98,13 @@ set_tests_properties(motion_cli motion_e2e PROPERTIES
 # line protocol, a silent server and its return, the ncurses console under script(1); the
 # instructor's verbs, refusals, grant/revoke, stations, load, and time scale 4 measured on
 # the server's own clocks.
-# flood_probe: a station writing HelmCommand at 10 kHz (also used by bench/).
+# flood_probe: a station writing HelmCommand at 10 kHz (also used by bench/). It and
+# bench/helm_latency join the server through probe_station.c.
+add_library(shipsim_probe_station STATIC probe_station.c)
+target_include_directories(shipsim_probe_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shipsim_probe_station PUBLIC shipsim_client PRIVATE shipsim_warnings)
 add_executable(flood_probe flood_probe.c)
-target_link_libraries(flood_probe PRIVATE shipsim_client ${MATH_LIBRARY} shipsim_warnings)
+target_link_libraries(flood_probe PRIVATE shipsim_probe_station shipsim_warnings)
 set_target_properties(flood_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 set(SHIPSIM_STATION_CLI ${CMAKE_CURRENT_SOURCE_DIR}/station_cli.sh)
 foreach(program helm instructor flood)

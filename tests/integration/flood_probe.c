@@ -22,7 +22,7 @@
 #include "client_dds.h"
 #include "client_options.h"
 #include "client_session.h"
-#include "client_station.h"
+#include "probe_station.h"
 #include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
@@ -114,29 +114,12 @@ int main(int argc, char **argv)
       return SHIPSIM_EXIT_USAGE;
     }
   }
-  dds_entity_t participant = shipsim_client_participant(common.domain, common.dds_config);
-  if (participant < 0)
+  probe_station probe;
+  if (!probe_station_join(&probe, program, &common, false))
     return SHIPSIM_EXIT_FAILURE;
-  dds_entity_t status_reader =
-      shipsim_reader_create(participant, &shipsim_topic_simulation_status, NULL);
-  dds_entity_t state_reader = shipsim_reader_create(participant, &shipsim_topic_vessel_state, NULL);
-  dds_entity_t writer = shipsim_writer_create(participant, &shipsim_topic_helm_command);
-  shipsim_station_link *link =
-      shipsim_station_link_create(participant, common.station_id, "helm", "", false);
-  shipsim_SimulationStatus first;
-  if (status_reader < 0 || state_reader < 0 || writer < 0 || link == NULL ||
-      !shipsim_client_wait_status(status_reader, 10.0, link, &first)) {
-    fprintf(stderr, "%s: no server on domain %d\n", program, common.domain);
-    return SHIPSIM_EXIT_FAILURE;
-  }
-  char vessel[64];
-  snprintf(vessel, sizeof vessel, "%s", first.own_vessel_id);
-  shipsim_SimulationStatus_free(&first, DDS_FREE_CONTENTS);
-  if (!shipsim_station_link_wait_joined(link, 10.0, NULL, NULL) ||
-      !shipsim_client_wait_matched(writer, 10.0, link)) {
-    fprintf(stderr, "%s: the server did not take the station in\n", program);
-    return SHIPSIM_EXIT_FAILURE;
-  }
+  shipsim_station_link *link = probe.link;
+  dds_entity_t status_reader = probe.status_reader, state_reader = probe.state_reader;
+  const char *vessel = probe.vessel;
   snapshot before, after;
   double order_before = 0.0, order_after = 0.0;
   if (!fresh_status(status_reader, link, 0.0, &before) ||
@@ -146,12 +129,7 @@ int main(int argc, char **argv)
   }
 
   shipsim_HelmCommand c;
-  memset(&c, 0, sizeof c);
-  c.vessel_id = vessel;
-  c.station_id = (char *)common.station_id;
-  c.schema_version = shipsim_SCHEMA_VERSION;
-  c.steering_valid = true;
-  c.steering_mode = shipsim_STEERING_FOLLOW_UP;
+  probe_station_helm_command(&probe, &c);
   c.rudder_order = 30.0 * SHIPSIM_DEG;
   unsigned long long sent = 0;
   const double start = shipsim_client_now();
@@ -161,7 +139,7 @@ int main(int argc, char **argv)
     const unsigned long long due = (unsigned long long)((shipsim_client_now() - start) * rate);
     while (sent < due) {
       c.command_id = shipsim_station_link_next_command_id(link);
-      dds_write(writer, &c);
+      dds_write(probe.helm_writer, &c);
       sent++;
     }
     shipsim_station_link_heartbeat(link, 0, false);
@@ -188,8 +166,7 @@ int main(int argc, char **argv)
          before.worst_lateness * 1e3, after.worst_lateness * 1e3);
   printf("own ship's rudder order: %.3f deg before, %.3f deg after\n", order_before / SHIPSIM_DEG,
          order_after / SHIPSIM_DEG);
-  shipsim_station_link_destroy(&link);
-  dds_delete(participant);
+  probe_station_leave(&probe);
   if (!check)
     return SHIPSIM_EXIT_OK;
   bool ok = true;
