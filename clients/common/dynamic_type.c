@@ -304,14 +304,38 @@ static dyn_node *array_node(builder *b, uint32_t n_dims, const uint32_t *dims,
   return n->element != NULL ? n : NULL;
 }
 
+/* The extensibility a struct's or a union's flags give it. */
+static uint16_t extensibility_of(DDS_XTypes_TypeFlag flags)
+{
+  return (flags & DDS_XTypes_IS_MUTABLE)      ? DDS_XTypes_IS_MUTABLE
+         : (flags & DDS_XTypes_IS_APPENDABLE) ? DDS_XTypes_IS_APPENDABLE
+                                              : DDS_XTypes_IS_FINAL;
+}
+
+/*
+ * Zeroed room for the `count` entries (of `size` bytes) of a type's member, case, literal or
+ * flag list: at least one, so that an empty list is not NULL. NULL after build_fail: the
+ * list's buffer is missing ("KIND NAME: LIST missing") or memory ran out.
+ */
+static void *build_list(builder *b, uint32_t count, const void *buffer, size_t size,
+                        const char *kind, const char *name, const char *list)
+{
+  if (count > 0 && buffer == NULL) {
+    build_fail(b, "%s %s: %s missing", kind, name, list);
+    return NULL;
+  }
+  void *room = calloc(count > 0 ? count : 1, size);
+  if (room == NULL)
+    build_fail(b, "out of memory");
+  return room;
+}
+
 static bool build_struct(builder *b, dyn_node *n, const DDS_XTypes_CompleteStructType *st)
 {
   n->kind = DYN_STRUCT;
   if ((n->name = copy_string(b, st->header.detail.type_name)) == NULL)
     return false;
-  n->extensibility = (st->struct_flags & DDS_XTypes_IS_MUTABLE)      ? DDS_XTypes_IS_MUTABLE
-                     : (st->struct_flags & DDS_XTypes_IS_APPENDABLE) ? DDS_XTypes_IS_APPENDABLE
-                                                                      : DDS_XTypes_IS_FINAL;
+  n->extensibility = extensibility_of(st->struct_flags);
   if (st->header.base_type._d != DDS_XTypes_TK_NONE) {
     n->base = build_from_id(b, &st->header.base_type);
     if (n->base == NULL)
@@ -324,15 +348,10 @@ static bool build_struct(builder *b, dyn_node *n, const DDS_XTypes_CompleteStruc
     }
   }
   uint32_t count = st->member_seq._length;
-  if (count > 0 && st->member_seq._buffer == NULL) {
-    build_fail(b, "struct %s: member list missing", n->name);
+  n->members = build_list(b, count, st->member_seq._buffer, sizeof *n->members, "struct",
+                          n->name, "member list");
+  if (n->members == NULL)
     return false;
-  }
-  n->members = calloc(count > 0 ? count : 1, sizeof *n->members);
-  if (n->members == NULL) {
-    build_fail(b, "out of memory");
-    return false;
-  }
   n->n_members = count;
   for (uint32_t i = 0; i < count; i++) {
     const DDS_XTypes_CompleteStructMember *m = &st->member_seq._buffer[i];
@@ -358,9 +377,7 @@ static bool build_union(builder *b, dyn_node *n, const DDS_XTypes_CompleteUnionT
   n->kind = DYN_UNION;
   if ((n->name = copy_string(b, ut->header.detail.type_name)) == NULL)
     return false;
-  n->extensibility = (ut->union_flags & DDS_XTypes_IS_MUTABLE)      ? DDS_XTypes_IS_MUTABLE
-                     : (ut->union_flags & DDS_XTypes_IS_APPENDABLE) ? DDS_XTypes_IS_APPENDABLE
-                                                                     : DDS_XTypes_IS_FINAL;
+  n->extensibility = extensibility_of(ut->union_flags);
   size_t len = path_push(b, "discriminator", false);
   n->discriminator = build_from_id(b, &ut->discriminator.common.type_id);
   path_pop(b, len);
@@ -379,15 +396,10 @@ static bool build_union(builder *b, dyn_node *n, const DDS_XTypes_CompleteUnionT
     return false;
   }
   uint32_t count = ut->member_seq._length;
-  if (count > 0 && ut->member_seq._buffer == NULL) {
-    build_fail(b, "union %s: member list missing", n->name);
+  n->cases = build_list(b, count, ut->member_seq._buffer, sizeof *n->cases, "union", n->name,
+                        "member list");
+  if (n->cases == NULL)
     return false;
-  }
-  n->cases = calloc(count > 0 ? count : 1, sizeof *n->cases);
-  if (n->cases == NULL) {
-    build_fail(b, "out of memory");
-    return false;
-  }
   n->n_cases = count;
   for (uint32_t i = 0; i < count; i++) {
     const DDS_XTypes_CompleteUnionMember *m = &ut->member_seq._buffer[i];
@@ -426,15 +438,10 @@ static bool build_enum(builder *b, dyn_node *n, const DDS_XTypes_CompleteEnumera
     return false;
   n->bit_bound = et->header.common.bit_bound;
   uint32_t count = et->literal_seq._length;
-  if (count > 0 && et->literal_seq._buffer == NULL) {
-    build_fail(b, "enum %s: literal list missing", n->name);
+  n->literals = build_list(b, count, et->literal_seq._buffer, sizeof *n->literals, "enum",
+                           n->name, "literal list");
+  if (n->literals == NULL)
     return false;
-  }
-  n->literals = calloc(count > 0 ? count : 1, sizeof *n->literals);
-  if (n->literals == NULL) {
-    build_fail(b, "out of memory");
-    return false;
-  }
   n->n_literals = count;
   for (uint32_t i = 0; i < count; i++) {
     n->literals[i].value = et->literal_seq._buffer[i].common.value;
@@ -455,15 +462,10 @@ static bool build_bitmask(builder *b, dyn_node *n, const DDS_XTypes_CompleteBitm
     return false;
   }
   uint32_t count = bt->flag_seq._length;
-  if (count > 0 && bt->flag_seq._buffer == NULL) {
-    build_fail(b, "bitmask %s: flag list missing", n->name);
+  n->literals = build_list(b, count, bt->flag_seq._buffer, sizeof *n->literals, "bitmask",
+                           n->name, "flag list");
+  if (n->literals == NULL)
     return false;
-  }
-  n->literals = calloc(count > 0 ? count : 1, sizeof *n->literals);
-  if (n->literals == NULL) {
-    build_fail(b, "out of memory");
-    return false;
-  }
   n->n_literals = count;
   for (uint32_t i = 0; i < count; i++) {
     n->literals[i].value = bt->flag_seq._buffer[i].common.position;
@@ -1029,60 +1031,43 @@ static json_t *conv_unsigned(uint64_t v)
   return json_real((double)v);
 }
 
+/* The value of one primitive type at p, copied out byte-wise (no misaligned or
+ * mistyped pointer is made). */
+#define LOADER(name, type)                                                                 \
+  static type name(const unsigned char *p)                                                 \
+  {                                                                                        \
+    type v;                                                                                \
+    memcpy(&v, p, sizeof v);                                                               \
+    return v;                                                                              \
+  }
+LOADER(load_u8, uint8_t)
+LOADER(load_i8, int8_t)
+LOADER(load_u16, uint16_t)
+LOADER(load_i16, int16_t)
+LOADER(load_u32, uint32_t)
+LOADER(load_i32, int32_t)
+LOADER(load_u64, uint64_t)
+LOADER(load_i64, int64_t)
+LOADER(load_f32, float)
+LOADER(load_f64, double)
+#undef LOADER
+
 /* Read an integer-like value (for discriminators, enums, bitmasks) of a node. */
 static bool read_integer(const dyn_node *t, const unsigned char *p, int64_t *value)
 {
   switch (t->kind) {
-  case DYN_BOOLEAN: case DYN_BYTE: case DYN_UINT8: {
-    uint8_t v;
-    memcpy(&v, p, 1);
-    *value = v;
-    return true;
-  }
-  case DYN_INT8: case DYN_CHAR8: {
-    int8_t v;
-    memcpy(&v, p, 1);
-    *value = v;
-    return true;
-  }
-  case DYN_INT16: {
-    int16_t v;
-    memcpy(&v, p, 2);
-    *value = v;
-    return true;
-  }
-  case DYN_UINT16: case DYN_CHAR16: {
-    uint16_t v;
-    memcpy(&v, p, 2);
-    *value = v;
-    return true;
-  }
-  case DYN_INT32: case DYN_ENUM: {
-    int32_t v;
-    memcpy(&v, p, 4);
-    *value = v;
-    return true;
-  }
-  case DYN_UINT32: {
-    uint32_t v;
-    memcpy(&v, p, 4);
-    *value = v;
-    return true;
-  }
-  case DYN_INT64: case DYN_UINT64: {
-    int64_t v;
-    memcpy(&v, p, 8);
-    *value = v;
-    return true;
-  }
+  case DYN_BOOLEAN: case DYN_BYTE: case DYN_UINT8: *value = load_u8(p); return true;
+  case DYN_INT8: case DYN_CHAR8: *value = load_i8(p); return true;
+  case DYN_INT16: *value = load_i16(p); return true;
+  case DYN_UINT16: case DYN_CHAR16: *value = load_u16(p); return true;
+  case DYN_INT32: case DYN_ENUM: *value = load_i32(p); return true;
+  case DYN_UINT32: *value = load_u32(p); return true;
+  case DYN_INT64: case DYN_UINT64: *value = load_i64(p); return true;
   case DYN_BITMASK: {
-    uint64_t v = 0;
-    switch (t->size) {
-    case 1: { uint8_t x; memcpy(&x, p, 1); v = x; break; }
-    case 2: { uint16_t x; memcpy(&x, p, 2); v = x; break; }
-    case 4: { uint32_t x; memcpy(&x, p, 4); v = x; break; }
-    default: memcpy(&v, p, 8); break;
-    }
+    const uint64_t v = t->size == 1   ? load_u8(p)
+                       : t->size == 2 ? load_u16(p)
+                       : t->size == 4 ? load_u32(p)
+                                      : load_u64(p);
     *value = (int64_t)v;
     return true;
   }
@@ -1204,12 +1189,9 @@ static json_t *conv_value(converter *c, const dyn_node *t, const unsigned char *
   c->depth++;
   json_t *result = NULL;
   switch (t->kind) {
-  case DYN_BOOLEAN: {
-    uint8_t v;
-    memcpy(&v, p, 1);
-    result = json_boolean(v != 0);
+  case DYN_BOOLEAN:
+    result = json_boolean(load_u8(p) != 0);
     break;
-  }
   case DYN_BYTE: case DYN_UINT8: case DYN_INT8: case DYN_INT16: case DYN_UINT16:
   case DYN_INT32: case DYN_UINT32: case DYN_INT64: {
     int64_t v = 0;
@@ -1217,42 +1199,25 @@ static json_t *conv_value(converter *c, const dyn_node *t, const unsigned char *
     result = json_integer((json_int_t)v);
     break;
   }
-  case DYN_UINT64: {
-    uint64_t v;
-    memcpy(&v, p, 8);
-    result = conv_unsigned(v);
+  case DYN_UINT64:
+    result = conv_unsigned(load_u64(p));
     break;
-  }
-  case DYN_CHAR8: {
-    unsigned char ch;
-    memcpy(&ch, p, 1);
-    char text[4];
-    size_t len;
-    utf8_encode(ch, text, &len); /* Latin-1 */
-    result = json_stringn(text, len);
-    break;
-  }
+  case DYN_CHAR8:
   case DYN_CHAR16: {
-    uint16_t ch;
-    memcpy(&ch, p, 2);
+    /* CHAR8 is Latin-1: its code is the code point */
+    const uint32_t code = t->kind == DYN_CHAR8 ? load_u8(p) : load_u16(p);
     char text[4];
     size_t len;
-    utf8_encode(ch, text, &len);
+    utf8_encode(code, text, &len);
     result = json_stringn(text, len);
     break;
   }
-  case DYN_FLOAT32: {
-    float v;
-    memcpy(&v, p, 4);
-    result = conv_real((double)v);
+  case DYN_FLOAT32:
+    result = conv_real((double)load_f32(p));
     break;
-  }
-  case DYN_FLOAT64: {
-    double v;
-    memcpy(&v, p, 8);
-    result = conv_real(v);
+  case DYN_FLOAT64:
+    result = conv_real(load_f64(p));
     break;
-  }
   case DYN_STRING:
     if (t->bound == 0) {
       const char *s;
