@@ -1,6 +1,7 @@
 # Core physics and session (no DDS, no YAML).
 add_library(shipsim_test_support STATIC test_support.c)
-target_link_libraries(shipsim_test_support PUBLIC shipsim_core PRIVATE shipsim_warnings)
+target_link_libraries(shipsim_test_support PUBLIC shipsim_core PkgConfig::CMOCKA
+                      PRIVATE shipsim_warnings)
 shipsim_add_unit_test(test_vessel_dynamics SOURCES test_vessel_dynamics.c
                       LIBS shipsim_test_support shipsim_core)
 shipsim_add_unit_test(test_session SOURCES test_session.c LIBS shipsim_test_support shipsim_core)
@@ -29,7 +30,8 @@ foreach(name test_stewart test_motion_limits test_washout test_motion_driver
 endforeach()
 # Bridge station logic in the core: the autopilot and steering modes on the S-175 (needs
 # the config files), control authority, faults.
-shipsim_add_unit_test(test_autopilot SOURCES test_autopilot.c LIBS shipsim_config shipsim_core)
+shipsim_add_unit_test(test_autopilot SOURCES test_autopilot.c
+                      LIBS shipsim_test_support shipsim_config shipsim_core)
 shipsim_add_unit_test(test_authority SOURCES test_authority.c LIBS shipsim_test_support shipsim_core)
 shipsim_add_unit_test(test_faults SOURCES test_faults.c LIBS shipsim_test_support shipsim_core)
 # The bridge's pure bookkeeping (flood budget, command ids), compiled in without DDS.

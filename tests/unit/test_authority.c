@@ -31,35 +31,15 @@ typedef struct fixture {
   uint64_t id;
 } fixture;
 
-static void join(shipsim_session *s, const char *id, const char *role, double now)
-{
-  shipsim_station st;
-  memset(&st, 0, sizeof st);
-  snprintf(st.station_id, sizeof st.station_id, "%s", id);
-  snprintf(st.role, sizeof st.role, "%s", role);
-  snprintf(st.origin, sizeof st.origin, "origin-of-%s", id);
-  assert_int_equal(shipsim_session_heartbeat(s, &st, now, NULL), SHIPSIM_OK);
-}
-
-static void drain(fixture *f)
-{
-  shipsim_event e;
-  while (shipsim_session_pop_event(f->session, &e)) {
-  }
-}
-
 static int setup(void **state)
 {
   static fixture f;
   memset(&f, 0, sizeof f);
-  test_scenario_init(&f.scenario);
-  shipsim_diagnostic diag;
-  f.session = shipsim_session_create(&f.scenario.scenario, &diag);
-  assert_non_null(f.session);
-  join(f.session, "helm-1", "helm", 0.0);
-  join(f.session, "helm-2", "helm", 0.0);
-  join(f.session, "teacher", "instructor", 0.0);
-  drain(&f);
+  f.session = test_session_start(&f.scenario);
+  test_station_join(f.session, "helm-1", "helm", "origin-of-helm-1", 0.0);
+  test_station_join(f.session, "helm-2", "helm", "origin-of-helm-2", 0.0);
+  test_station_join(f.session, "teacher", "instructor", "origin-of-teacher", 0.0);
+  test_drain_events(f.session);
   *state = &f;
   return 0;
 }
@@ -276,9 +256,9 @@ static void test_station_lost(void **state)
   fixture *f = *state;
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_REQUEST, "all", NULL, NULL), SHIPSIM_OK);
   assert_int_equal(rudder(f, "helm-1", 10 * SHIPSIM_DEG, NULL), SHIPSIM_OK);
-  drain(f);
-  join(f->session, "helm-2", "helm", 2.5);
-  join(f->session, "teacher", "instructor", 2.5);
+  test_drain_events(f->session);
+  test_station_join(f->session, "helm-2", "helm", "origin-of-helm-2", 2.5);
+  test_station_join(f->session, "teacher", "instructor", "origin-of-teacher", 2.5);
   shipsim_session_expire_stations(f->session, 2.9, 3.0);
   assert_string_equal(holder(f, "steering"), "helm-1"); /* not yet */
   shipsim_session_expire_stations(f->session, 3.1, 3.0);
@@ -289,11 +269,11 @@ static void test_station_lost(void **state)
   assert_string_equal(e.station_id, "helm-1");
   assert_near(rudder_order_in_force(f), 10 * SHIPSIM_DEG, 1e-15);
   /* back with a heartbeat, it has to ask again; the alarm clears when a group is taken */
-  join(f->session, "helm-1", "helm", 3.2);
+  test_station_join(f->session, "helm-1", "helm", "origin-of-helm-1", 3.2);
   shipsim_refusal why;
   assert_int_equal(rudder(f, "helm-1", 0.0, &why), SHIPSIM_E_REFUSED);
   assert_int_equal(why.code, SHIPSIM_REFUSAL_NO_AUTHORITY);
-  drain(f);
+  test_drain_events(f->session);
   assert_int_equal(control(f, "helm-2", SHIPSIM_CONTROL_REQUEST, "steering", NULL, NULL),
                    SHIPSIM_OK);
   e = expect_event(f, SHIPSIM_EVENT_ALARM_CLEARED, "control_lost");
@@ -304,7 +284,7 @@ static void test_station_left(void **state)
 {
   fixture *f = *state;
   assert_int_equal(control(f, "helm-1", SHIPSIM_CONTROL_REQUEST, "all", NULL, NULL), SHIPSIM_OK);
-  drain(f);
+  test_drain_events(f->session);
   shipsim_session_station_left(f->session, "helm-1");
   assert_false(shipsim_session_find_station(f->session, "helm-1")->alive);
   assert_string_equal(holder(f, "steering"), "");
@@ -317,11 +297,7 @@ static void test_station_left(void **state)
   assert_true(left);
   assert_false(alarm);
   /* the id is free for a new process at once */
-  shipsim_station st;
-  memset(&st, 0, sizeof st);
-  snprintf(st.station_id, sizeof st.station_id, "helm-1");
-  snprintf(st.origin, sizeof st.origin, "another process");
-  assert_int_equal(shipsim_session_heartbeat(f->session, &st, 0.5, NULL), SHIPSIM_OK);
+  test_station_join(f->session, "helm-1", "", "another process", 0.5);
 }
 
 static void test_bad_requests(void **state)

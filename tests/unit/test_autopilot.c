@@ -26,6 +26,7 @@
 #include "shipsim/session.h"
 #include "shipsim/steering.h"
 #include "test_assert.h"
+#include "test_support.h"
 
 #define TICKS_PER_S 50
 
@@ -47,12 +48,7 @@ static int setup(void **state)
   f.scenario->environment.current_speed = 0.0;
   f.session = shipsim_session_create(f.scenario, &diag);
   assert_non_null(f.session);
-  shipsim_station st;
-  memset(&st, 0, sizeof st);
-  snprintf(st.station_id, sizeof st.station_id, "helm");
-  snprintf(st.role, sizeof st.role, "helm");
-  snprintf(st.origin, sizeof st.origin, "test");
-  assert_int_equal(shipsim_session_heartbeat(f.session, &st, 0.0, NULL), SHIPSIM_OK);
+  test_station_join(f.session, "helm", "helm", "test", 0.0);
   shipsim_control_request r = {.vessel_id = "ownship", .station_id = "helm",
                                .command_id = ++f.command_id, .action = SHIPSIM_CONTROL_REQUEST,
                                .group = "steering"};
@@ -83,11 +79,9 @@ static shipsim_vessel_state state_of(const fixture *f)
 
 static void run(fixture *f, double seconds)
 {
-  shipsim_event e;
   for (int k = 0; k < (int)lround(seconds * TICKS_PER_S); k++)
     assert_int_equal(shipsim_session_step(f->session), SHIPSIM_OK);
-  while (shipsim_session_pop_event(f->session, &e)) {
-  }
+  test_drain_events(f->session);
 }
 
 static int order(fixture *f, shipsim_steering_mode mode, double value, double rot_limit,

@@ -36,10 +36,7 @@ static int setup(void **state)
 {
   static fixture f;
   memset(&f, 0, sizeof f);
-  test_scenario_init(&f.scenario);
-  shipsim_diagnostic diag;
-  f.session = shipsim_session_create(&f.scenario.scenario, &diag);
-  assert_non_null(f.session);
+  f.session = test_session_start(&f.scenario);
   *state = &f;
   return 0;
 }

@@ -65,11 +65,9 @@ static shipsim_session *start(const test_scenario *s)
 
 static void step(shipsim_session *session, long ticks)
 {
-  shipsim_event e;
   for (long i = 0; i < ticks; i++) {
     assert_int_equal(shipsim_session_step(session), SHIPSIM_OK);
-    while (shipsim_session_pop_event(session, &e)) {
-    }
+    test_drain_events(session);
   }
 }
 

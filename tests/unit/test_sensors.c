@@ -299,10 +299,7 @@ static void test_session_sensors(void **state)
 {
   (void)state;
   test_scenario sc;
-  test_scenario_init(&sc);
-  shipsim_diagnostic diag;
-  shipsim_session *s = shipsim_session_create(&sc.scenario, &diag);
-  assert_non_null(s);
+  shipsim_session *s = test_session_start(&sc);
   shipsim_sensor_suite *suite = shipsim_session_sensors(s, 0);
   assert_non_null(suite);
   shipsim_sensor_sample sample;

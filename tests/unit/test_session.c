@@ -28,16 +28,6 @@ typedef struct fixture {
   shipsim_session *session;
 } fixture;
 
-static void join(shipsim_session *s, const char *id, const char *origin, double now)
-{
-  shipsim_station st;
-  memset(&st, 0, sizeof st);
-  snprintf(st.station_id, sizeof st.station_id, "%s", id);
-  snprintf(st.role, sizeof st.role, "helm");
-  snprintf(st.origin, sizeof st.origin, "%s", origin);
-  assert_int_equal(shipsim_session_heartbeat(s, &st, now, NULL), SHIPSIM_OK);
-}
-
 /* Give station `id` every actuator group of the own ship (commands need control). */
 static void take_control(shipsim_session *s, const char *id)
 {
@@ -50,15 +40,10 @@ static int setup(void **state)
 {
   static fixture f;
   memset(&f, 0, sizeof f);
-  test_scenario_init(&f.scenario);
-  shipsim_diagnostic diag;
-  f.session = shipsim_session_create(&f.scenario.scenario, &diag);
-  assert_non_null(f.session);
-  join(f.session, "helm-1", "hostA:1", 0.0);
+  f.session = test_session_start(&f.scenario);
+  test_station_join(f.session, "helm-1", "helm", "hostA:1", 0.0);
   take_control(f.session, "helm-1");
-  shipsim_event e;
-  while (shipsim_session_pop_event(f.session, &e)) {
-  }
+  test_drain_events(f.session);
   *state = &f;
   return 0;
 }
@@ -220,7 +205,7 @@ static void test_stations(void **state)
 {
   fixture *f = *state;
   shipsim_event e;
-  join(f->session, "dp-1", "hostB:7", 10.0);
+  test_station_join(f->session, "dp-1", "helm", "hostB:7", 10.0);
   assert_true(shipsim_session_pop_event(f->session, &e));
   assert_int_equal(e.kind, SHIPSIM_EVENT_NOTICE);
   assert_string_equal(e.code, "joined");
@@ -250,11 +235,8 @@ static void test_stations(void **state)
 static void scripted_run(double rudder_deg, shipsim_vessel_state *out)
 {
   test_scenario sc;
-  test_scenario_init(&sc);
-  shipsim_diagnostic diag;
-  shipsim_session *s = shipsim_session_create(&sc.scenario, &diag);
-  assert_non_null(s);
-  join(s, "helm-1", "hostA:1", 0.0);
+  shipsim_session *s = test_session_start(&sc);
+  test_station_join(s, "helm-1", "helm", "hostA:1", 0.0);
   take_control(s, "helm-1");
   for (int k = 0; k < 10000; k++) {
     if (k == 1000) {

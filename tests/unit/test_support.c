@@ -1,7 +1,14 @@
 /* test_support.c — vessels and scenarios built in code (test_support.h). */
 #include "test_support.h"
 
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <string.h>
+
+#include <cmocka.h>
 
 void test_vessel_init(test_vessel *v, bool with_actuators)
 {
@@ -59,4 +66,31 @@ void test_scenario_init(test_scenario *s)
                                                          .current_direction_deg = 90.0};
   s->scenario.vessels = s->vessels;
   s->scenario.vessel_count = 1;
+}
+
+shipsim_session *test_session_start(test_scenario *s)
+{
+  test_scenario_init(s);
+  shipsim_diagnostic diag;
+  shipsim_session *session = shipsim_session_create(&s->scenario, &diag);
+  assert_non_null(session);
+  return session;
+}
+
+void test_station_join(shipsim_session *s, const char *station_id, const char *role,
+                       const char *origin, double now)
+{
+  shipsim_station st;
+  memset(&st, 0, sizeof st);
+  snprintf(st.station_id, sizeof st.station_id, "%s", station_id);
+  snprintf(st.role, sizeof st.role, "%s", role);
+  snprintf(st.origin, sizeof st.origin, "%s", origin);
+  assert_int_equal(shipsim_session_heartbeat(s, &st, now, NULL), SHIPSIM_OK);
+}
+
+void test_drain_events(shipsim_session *s)
+{
+  shipsim_event e;
+  while (shipsim_session_pop_event(s, &e)) {
+  }
 }

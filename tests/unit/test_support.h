@@ -1,11 +1,14 @@
 /*
  * test_support.h — vessels and scenarios built in code for the core's unit tests, so
- * the physics tests do not depend on the config files (those have their own tests).
+ * the physics tests do not depend on the config files (those have their own tests), and
+ * the few session steps the session tests all take. The session helpers assert with
+ * cmocka: a failure fails the calling test.
  */
 #ifndef SHIPSIM_TEST_SUPPORT_H
 #define SHIPSIM_TEST_SUPPORT_H
 
 #include "shipsim/scenario.h"
+#include "shipsim/session.h"
 #include "shipsim/vessel_config.h"
 
 /* Everything a test vessel owns, so it can live on the stack of a test. */
@@ -34,5 +37,17 @@ typedef struct test_scenario {
 
 /* One vessel "ownship" at 5 m/s, 50 Hz ticks, no timeline. */
 void test_scenario_init(test_scenario *s);
+
+/* test_scenario_init(s) and a session of it (asserted to be created). The caller
+ * destroys it; s must outlive it. */
+shipsim_session *test_session_start(test_scenario *s);
+
+/* A heartbeat of station_id with role and origin at `now` (s): joins the station the
+ * first time. Asserts that the session takes it. */
+void test_station_join(shipsim_session *s, const char *station_id, const char *role,
+                       const char *origin, double now);
+
+/* Drop every event the session has queued. */
+void test_drain_events(shipsim_session *s);
 
 #endif
