@@ -8,17 +8,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "shipsim/config.h"
+#include "shipsim/measure.h"
 #include "shipsim/session.h"
-
-static double cpu_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 int main(int argc, char **argv)
 {
@@ -52,7 +45,7 @@ int main(int argc, char **argv)
   }
   const long ticks = (long)(seconds * 1e9 / (double)shipsim_session_tick_ns(session));
   shipsim_event e;
-  double start = cpu_seconds();
+  double start = shipsim_cpu_seconds();
   for (long k = 0; k < ticks; k++) {
     if (shipsim_session_step(session) != SHIPSIM_OK) {
       fprintf(stderr, "bench_core: integrator failure at tick %ld\n", k);
@@ -61,7 +54,7 @@ int main(int argc, char **argv)
     while (shipsim_session_pop_event(session, &e)) {
     }
   }
-  double cpu = cpu_seconds() - start;
+  double cpu = shipsim_cpu_seconds() - start;
   long steps = 0, rhs = 0;
   shipsim_vessel_solver_stats(shipsim_session_vessel(session, 0), &steps, &rhs);
   printf("scenario %s: %ld ticks (%.0f s simulated, %u vessel(s)) in %.3f s CPU\n",

@@ -11,19 +11,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "validate.h"
+#include "shipsim/measure.h"
 #include "shipsim/scalar_math.h"
 
 #define MAX_VESSELS 16
-
-static double cpu_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 /* Straight for a tenth of the run, then 20 deg of helm; CPU of the ticks alone. */
 static int measure(const char *vessel, double tick, double seconds)
@@ -44,7 +37,7 @@ static int measure(const char *vessel, double tick, double seconds)
   const long ticks = lround(seconds / used_tick);
   long steps0 = 0, rhs0 = 0, steps1 = 0, rhs1 = 0;
   shipsim_vessel_solver_stats(validate_ship_vessel(ship), &steps0, &rhs0);
-  const double start = cpu_seconds();
+  const double start = shipsim_cpu_seconds();
   for (long k = 0; k < ticks; k++) {
     if (k == ticks / 10)
       validate_ship_helm(ship, 20.0 * SHIPSIM_PI / 180.0);
@@ -55,7 +48,7 @@ static int measure(const char *vessel, double tick, double seconds)
       return -1;
     }
   }
-  const double cpu = cpu_seconds() - start;
+  const double cpu = shipsim_cpu_seconds() - start;
   shipsim_vessel_solver_stats(validate_ship_vessel(ship), &steps1, &rhs1);
   printf("  %-11s %-10s tick %6.3f s: %7.0f s in %7.4f s CPU = %8.0f x real time"
          "  (%.2f steps, %.1f rhs per tick)\n",
@@ -101,12 +94,12 @@ int main(int argc, char **argv)
   validate_result r;
   validate_result_init(&r);
   validate_error error = {0};
-  const double start = cpu_seconds();
+  const double start = shipsim_cpu_seconds();
   if (validate_turning(&o, &r, &error) != 0) {
     fprintf(stderr, "bench_models: %s\n", error.message);
     return 1;
   }
-  const double cpu = cpu_seconds() - start;
+  const double cpu = shipsim_cpu_seconds() - start;
   printf("S-175 35 deg turning circle at 14 kn (shipsim-validate turning, approach included):\n"
          "  %.0f s of turn (720 deg) in %.1f ms CPU, %.0f x real time for the turn alone\n",
          r.simulated_s, cpu * 1000.0, r.simulated_s / cpu);

@@ -41,22 +41,15 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "client_dds.h"
 #include "motion_driver.h"
+#include "shipsim/measure.h"
 #include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
 #define MAX_SAMPLES 200000
-
-static double cpu_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 /* A vessel rolling 10 deg / 12 s, pitching 2 deg / 8 s and heaving 1 m / 10 s at 5 m/s. */
 static void vessel_at(double t, shipsim_motion_sample *s)
@@ -77,21 +70,6 @@ static void vessel_at(double t, shipsim_motion_sample *s)
   s->acceleration[4] = -2 * SHIPSIM_DEG * wp * wp * sin(wp * t);
   memcpy(s->wave_motion, s->pose, sizeof s->wave_motion);
   s->wave_motion[0] = 0.0;
-}
-
-static int compare(const void *a, const void *b)
-{
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double percentile(double *v, size_t n, double p)
-{
-  if (n == 0)
-    return NAN;
-  qsort(v, n, sizeof *v, compare);
-  size_t i = (size_t)ceil(p * (double)n) - 1;
-  return v[i < n ? i : n - 1];
 }
 
 static void bench_pipeline(double rate)
@@ -115,7 +93,7 @@ static void bench_pipeline(double rate)
     vessel_at(0.0, &s);
     shipsim_motion_driver_input(d, &s, 0.0);
     shipsim_motion_driver_engage(d, 0.0, &why);
-    double start = cpu_seconds();
+    double start = shipsim_cpu_seconds();
     for (long k = 0; k < steps; k++) {
       const double t = (double)k * h;
       if (k % (long)(rate / 50.0) == 0) {
@@ -124,7 +102,7 @@ static void bench_pipeline(double rate)
       }
       shipsim_motion_driver_step(d, t, &out);
     }
-    double cpu = cpu_seconds() - start;
+    double cpu = shipsim_cpu_seconds() - start;
     printf("pipeline alone, %s: %ld steps in %.3f s CPU = %.2f us per step; at %.0f Hz "
            "that is %.2f %% of one core\n", shipsim_platform_mode_name(modes[m]), steps, cpu,
            cpu / (double)steps * 1e6, rate, 100.0 * cpu / (double)steps * rate);
@@ -297,17 +275,17 @@ static void bench_program(const bench_options *b)
          b->realtime != NULL ? b->realtime : "", 1.0 / period, wall1 - wall0, rate_measured,
          r.outputs, n);
   printf("  latency, sample reaching the driver -> first leg command using it: median %.3f ms, "
-         "p90 %.3f ms, p99 %.3f ms, max %.3f ms\n", percentile(r.latency_ms, n, 0.5),
-         percentile(r.latency_ms, n, 0.9), percentile(r.latency_ms, n, 0.99),
-         percentile(r.latency_ms, n, 1.0));
+         "p90 %.3f ms, p99 %.3f ms, max %.3f ms\n", shipsim_percentile(r.latency_ms, n, 0.5),
+         shipsim_percentile(r.latency_ms, n, 0.9), shipsim_percentile(r.latency_ms, n, 0.99),
+         shipsim_percentile(r.latency_ms, n, 1.0));
   printf("  end to end, VesselState written -> that output read here: median %.3f ms, "
-         "p99 %.3f ms\n", percentile(r.end_to_end_ms, n, 0.5),
-         percentile(r.end_to_end_ms, n, 0.99));
+         "p99 %.3f ms\n", shipsim_percentile(r.end_to_end_ms, n, 0.5),
+         shipsim_percentile(r.end_to_end_ms, n, 0.99));
   printf("  driver CPU share: %.2f %% of one core\n", 100.0 * (cpu1 - cpu0) / (wall1 - wall0));
   printf("  (this process's VesselState writes were late on their schedule by: median %.3f ms, "
          "p99 %.3f ms; a sample that comes later than the tick locked for it waits for the "
-         "next one)\n", percentile(r.write_lateness_ms, r.writes, 0.5),
-         percentile(r.write_lateness_ms, r.writes, 0.99));
+         "next one)\n", shipsim_percentile(r.write_lateness_ms, r.writes, 0.5),
+         shipsim_percentile(r.write_lateness_ms, r.writes, 0.99));
   free(r.write_lateness_ms);
   free(r.latency_ms);
   free(r.end_to_end_ms);

@@ -14,7 +14,6 @@
  * is taken at the start of the next tick, so the median is about half a tick and the
  * 99th percentile a little under one tick, plus the step and the publication.
  */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,22 +22,11 @@
 #include "client_options.h"
 #include "client_session.h"
 #include "probe_station.h"
+#include "shipsim/measure.h"
 #include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
 static const char *program = "helm_latency";
-
-static int compare(const void *a, const void *b)
-{
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : (x > y ? 1 : 0);
-}
-
-static double percentile(const double *sorted, unsigned n, double p)
-{
-  unsigned k = (unsigned)ceil(p * n) - 1u;
-  return sorted[k < n ? k : n - 1];
-}
 
 /* Wait for the own ship's VesselState carrying `order`; returns the wall time it came. */
 static double wait_for_order(dds_entity_t reader, dds_entity_t waitset, const char *vessel,
@@ -135,14 +123,16 @@ int main(int argc, char **argv)
     fprintf(stderr, "%s: no order ever showed in VesselState\n", program);
     return SHIPSIM_EXIT_FAILURE;
   }
-  qsort(latency, done, sizeof *latency, compare);
+  const double median = shipsim_percentile(latency, done, 0.5);
+  const double p90 = shipsim_percentile(latency, done, 0.9);
+  const double p99 = shipsim_percentile(latency, done, 0.99);
+  const double max = shipsim_percentile(latency, done, 1.0);
   printf("helm command -> first VesselState carrying it, %u orders (%u not seen within 2 s), "
          "tick %.1f ms:\n", done, lost, tick * 1e3);
   printf("  median %.2f ms   p90 %.2f ms   p99 %.2f ms   max %.2f ms   (target p99 <= one tick "
          "+ 1 ms = %.1f ms: %s)\n",
-         percentile(latency, done, 0.5) * 1e3, percentile(latency, done, 0.9) * 1e3,
-         percentile(latency, done, 0.99) * 1e3, latency[done - 1] * 1e3, (tick + 0.001) * 1e3,
-         percentile(latency, done, 0.99) <= tick + 0.001 ? "met" : "NOT met");
+         median * 1e3, p90 * 1e3, p99 * 1e3, max * 1e3, (tick + 0.001) * 1e3,
+         p99 <= tick + 0.001 ? "met" : "NOT met");
   free(latency);
   probe_station_leave(&probe);
   return SHIPSIM_EXIT_OK;

@@ -19,42 +19,20 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "shipsim/measure.h"
 #include "shipsim/scalar_math.h"
 
 #define SAMPLE_PERIOD 0.1
 #define BAND 0.05
 #define SETTLE_FILTER 5.0
 
-static double cpu_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-static int compare(const void *a, const void *b)
-{
-  const double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : (x > y ? 1 : 0);
-}
-
-static double percentile(double *values, size_t n, double p)
-{
-  if (n == 0)
-    return NAN;
-  qsort(values, n, sizeof *values, compare);
-  size_t k = (size_t)ceil(p * (double)n) - 1;
-  return values[k < n ? k : n - 1];
-}
-
 int shipsim_dp_trial_keeping(const shipsim_dp_sim_options *options, double warmup,
                              double seconds, int fail_thruster, shipsim_dp_keeping_result *out,
                              char *error, unsigned error_size)
 {
   memset(out, 0, sizeof *out);
-  const double start = cpu_seconds();
+  const double start = shipsim_cpu_seconds();
   shipsim_dp_sim *sim = shipsim_dp_sim_create(options, error, error_size);
   if (sim == NULL)
     return SHIPSIM_E_CONFIG;
@@ -116,17 +94,17 @@ int shipsim_dp_trial_keeping(const shipsim_dp_sim_options *options, double warmu
   for (unsigned j = 0; j < m->thruster_count; j++)
     out->utilisation_mean[j] /= (double)(count > 0 ? count : 1);
   out->saturated_fraction = (double)saturated / (double)(count > 0 ? count : 1);
-  out->footprint_p95 = percentile(radius, count, 0.95);
-  out->footprint_lf_p95 = percentile(radius_lf, count, 0.95);
-  out->heading_lf_p95 = percentile(heading_lf, count, 0.95);
-  out->heading_p95 = percentile(heading, count, 0.95);
+  out->footprint_p95 = shipsim_percentile(radius, count, 0.95);
+  out->footprint_lf_p95 = shipsim_percentile(radius_lf, count, 0.95);
+  out->heading_lf_p95 = shipsim_percentile(heading_lf, count, 0.95);
+  out->heading_p95 = shipsim_percentile(heading, count, 0.95);
   out->simulated = seconds;
   free(radius);
   free(radius_lf);
   free(heading);
   free(heading_lf);
   shipsim_dp_sim_destroy(&sim);
-  out->wall = cpu_seconds() - start;
+  out->wall = shipsim_cpu_seconds() - start;
   if (rc != SHIPSIM_OK)
     snprintf(error, error_size, "the integrator failed");
   return rc;

@@ -29,12 +29,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "client_options.h"
 #include "dp_commands.h"
 #include "dp_trials.h"
 #include "shipsim/config.h"
+#include "shipsim/measure.h"
 #include "shipsim/scalar_math.h"
 #include "shipsim/sensor_random.h"
 
@@ -163,13 +163,6 @@ static double evaluate(tuner *t, const double genome[GENES], case_result out[CAS
   return j;
 }
 
-static double cpu_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 static void print_results(const char *title, const double genome[GENES], double j,
                           const case_result r[CASES], bool json)
 {
@@ -234,7 +227,7 @@ int shipsim_dp_tune_main(int argc, char **argv)
   for (unsigned k = 1; k < model.thruster_count; k++)
     if (model.thrusters[k].max_thrust > model.thrusters[t.largest].max_thrust)
       t.largest = (int)k;
-  const double start = cpu_seconds();
+  const double start = shipsim_cpu_seconds();
 
   /* the starting (hand) tuning: the MSS DP demo */
   double start_genome[GENES] = {encode(0, 0.1), encode(1, 0.3), encode(2, 1.0),
@@ -305,7 +298,7 @@ int shipsim_dp_tune_main(int argc, char **argv)
     if (fit[i] < fit[best])
       best = i;
   const double j1 = evaluate(&t, pop[best], after);
-  const double elapsed = cpu_seconds() - start;
+  const double elapsed = shipsim_cpu_seconds() - start;
 
   if (run.json) {
     printf("{\"vessel\": \"%s\", \"vessel_file\": \"%s\", \"population\": %ld, \"generations\": %ld, "

@@ -31,10 +31,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "validate.h"
 #include "validate_seakeeping.h"
+#include "shipsim/measure.h"
 
 typedef struct command {
   const char *name;
@@ -179,24 +179,17 @@ static int parse(int argc, char **argv, arguments *a)
   return 0;
 }
 
-static double cpu_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 /* Run one manoeuvre into r. Returns the exit status. */
 static int run_one(validate_manoeuvre run, const validate_options *o, validate_result *r)
 {
   validate_error error = {0};
   validate_result_init(r);
-  const double start = cpu_seconds();
+  const double start = shipsim_cpu_seconds();
   if (run(o, r, &error) != 0) {
     fprintf(stderr, "shipsim-validate: %s\n", error.message);
     return error.status != 0 ? error.status : 1;
   }
-  r->cpu_s = cpu_seconds() - start;
+  r->cpu_s = shipsim_cpu_seconds() - start;
   return 0;
 }
 
