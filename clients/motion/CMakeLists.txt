@@ -2,7 +2,7 @@
 # shipsim_motion is its pure part (no DDS): cue, washout, replication, Stewart
 # kinematics, limits, ramps, the driver state machine, the platform file, the UDP
 # datagram format and the stdin line protocol; the unit tests link it directly. The
-# platform file reuses the helpers of the config library (server/config/config_internal.h).
+# platform file is read through the config library's YAML pipeline (shipsim/config_yaml.h).
 add_library(shipsim_motion STATIC
   cue.c
   motion_math.c
@@ -17,12 +17,11 @@ add_library(shipsim_motion STATIC
   motion_driver.c
   motion_datagram.c
   motion_console.c)
-target_include_directories(shipsim_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           PRIVATE ${PROJECT_SOURCE_DIR}/server/config)
+target_include_directories(shipsim_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(shipsim_motion PRIVATE
   SHIPSIM_SOURCE_CONFIG_DIR="${SHIPSIM_SOURCE_CONFIG_DIR}")
 target_link_libraries(shipsim_motion PUBLIC shipsim_config ${MATH_LIBRARY}
-                      PRIVATE PkgConfig::CYAML PkgConfig::LIBYAML shipsim_warnings)
+                      PRIVATE shipsim_warnings)
 
 # The program: options, the stdin line protocol, UDP, the ncurses view and the DDS station.
 find_package(Curses REQUIRED)

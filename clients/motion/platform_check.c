@@ -9,14 +9,14 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "config_internal.h"
 #include "motion_math.h"
+#include "shipsim/config_yaml.h"
 
 #define DEG SHIPSIM_MOTION_DEG
 
-/* shipsim__config_refuse (config_internal.h): set the field and message, return
+/* shipsim_config_refuse (shipsim/config_yaml.h): set the field and message, return
  * SHIPSIM_E_CONFIG; the loader then adds the file and line. */
-#define refuse shipsim__config_refuse
+#define refuse shipsim_config_refuse
 
 /* An admissible interval, and how to say it in the file's unit. */
 typedef struct range {

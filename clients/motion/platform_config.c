@@ -1,8 +1,9 @@
 /*
  * platform_config.c — a platform file (config/platforms/NAME.yaml) ->
- * shipsim_platform_config, with the helpers of the config library (server/config:
- * libcyaml schema, libyaml line numbers, strict scalars), so a mistake is reported as
- * FILE:LINE: field 'legs.max_length': ... like every other config file of the project.
+ * shipsim_platform_config, through the config library's YAML pipeline
+ * (shipsim/config_yaml.h: libcyaml schema, libyaml line numbers, strict scalars), so a
+ * mistake is reported as FILE:LINE: field 'legs.max_length': ... like every other config
+ * file of the project.
  *
  * Required: name, geometry.base_joints, geometry.platform_joints (6 x [x y z] m each),
  * legs.min_length, legs.max_length, legs.max_velocity, legs.max_acceleration.
@@ -66,8 +67,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "config_internal.h"
 #include "motion_math.h"
+#include "shipsim/config_yaml.h"
 
 #ifndef SHIPSIM_SOURCE_CONFIG_DIR
 #define SHIPSIM_SOURCE_CONFIG_DIR "config"
@@ -327,8 +328,7 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
                                  shipsim_diagnostic *diag)
 {
   shipsim_diagnostic scratch;
-  shipsim__config_file file;
-  raw_platform *raw = NULL;
+  shipsim_config_yaml *yaml = NULL;
   shipsim_platform_config *config = NULL;
   int result;
 
@@ -339,18 +339,13 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
     shipsim_diagnostic_set(diag, NULL, "no platform file given");
     return SHIPSIM_E_INVALID;
   }
-  result = shipsim__config_file_read(path, &file, diag);
+  result = shipsim_config_yaml_load(path, &platform_schema, NULL, &yaml, diag);
   if (result != SHIPSIM_OK)
     return result;
-  result = shipsim__config_document_parse(&file, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
-  result = shipsim__config_cyaml_load(&file, &platform_schema, (void **)&raw, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
 
   config = calloc(1, sizeof *config);
-  result = config != NULL ? build_platform(raw, config) : SHIPSIM_E_NOMEM;
+  result = config != NULL ? build_platform(shipsim_config_yaml_data(yaml), config)
+                          : SHIPSIM_E_NOMEM;
   if (result == SHIPSIM_OK)
     result = shipsim_platform_config_check(config, diag);
   if (result == SHIPSIM_E_NOMEM) {
@@ -359,7 +354,7 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
     goto free_config;
   }
   if (result != SHIPSIM_OK) {
-    shipsim__config_diagnostic_place(&file, diag);
+    shipsim_config_yaml_place(yaml, diag);
     goto free_config;
   }
   shipsim_diagnostic_clear(diag);
@@ -368,9 +363,7 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
 
 free_config:
   shipsim_platform_config_free(&config);
-  shipsim__config_cyaml_free(&platform_schema, raw);
-release_file:
-  shipsim__config_file_release(&file);
+  shipsim_config_yaml_free(&yaml);
   return result;
 }
 

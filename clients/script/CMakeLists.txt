@@ -1,18 +1,15 @@
 # shipsim-script: scripted client tests (docs/script.md).
 #
 # shipsim_script_core: the script model, its loader and the comparators — no DDS. The
-# loader reuses the config library's YAML pipeline (read, libyaml parse, libcyaml load
-# with file:line:field diagnostics, strict scalars): the shipsim__config_* helpers of
-# server/config/config_internal.h, linked from shipsim_config.
+# loader reads its files through the config library's YAML pipeline (read, libyaml parse,
+# libcyaml load with file:line:field diagnostics, strict scalars): shipsim/config_yaml.h.
 add_library(shipsim_script_core STATIC
   script_load.c
   script_compare.c)
-target_include_directories(shipsim_script_core
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  PRIVATE ${PROJECT_SOURCE_DIR}/server/config)
+target_include_directories(shipsim_script_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipsim_script_core
   PUBLIC shipsim_config PkgConfig::JANSSON ${MATH_LIBRARY}
-  PRIVATE PkgConfig::CYAML PkgConfig::LIBYAML shipsim_warnings)
+  PRIVATE shipsim_warnings)
 
 add_executable(shipsim-script
   script_main.c

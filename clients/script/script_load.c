@@ -1,6 +1,6 @@
 /*
  * script_load.c — a script file -> struct script (script.h), through the config
- * library's YAML pipeline (server/config/config_internal.h): the file is read, parsed by
+ * library's YAML pipeline (shipsim/config_yaml.h): the file is read, parsed by
  * libyaml (syntax errors, duplicate keys), loaded by libcyaml against the schema below
  * (unknown keys, missing keys, wrong types: "FILE:LINE: field 'steps[3].expect.near':
  * expected a number, got 'abc'"), its numbers held to a strict reading, and then every
@@ -8,7 +8,7 @@
  * comparator...), with the line found from the field path.
  *
  * `where:` is a free mapping of field paths to values; libcyaml cannot describe that, so
- * the schema ignores it and it is read from the libyaml tree.
+ * the schema ignores it and it is read from the file's node tree.
  */
 #include "script.h"
 
@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "config_internal.h"
+#include "shipsim/config_yaml.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -359,7 +359,7 @@ static const cyaml_schema_value_t script_schema = {
 /* ---- helpers -------------------------------------------------------------------------- */
 
 typedef struct loader {
-  const shipsim__config_file *file;
+  const shipsim_config_yaml *yaml;
   shipsim_diagnostic *diag;
   char field[128];              /* scratch for field paths */
 } loader;
@@ -378,7 +378,7 @@ static int refuse_step(loader *l, unsigned i, const char *rest, const char *form
   snprintf(l->field, sizeof l->field, "steps[%u]%s%s", i, rest[0] != '\0' ? "." : "", rest);
   shipsim_diagnostic_set(l->diag, l->field, "%s", message);
   l->diag->line = 0;
-  shipsim__config_diagnostic_place(l->file, l->diag);
+  shipsim_config_yaml_place(l->yaml, l->diag);
   return SHIPSIM_E_CONFIG;
 }
 
@@ -410,51 +410,13 @@ static bool is_time(double s)
   return isfinite(s) && s >= 0.0 && s <= 1e9;
 }
 
-/* The libyaml node at a dotted path such as "steps[3].expect.where", or NULL. */
-static const yaml_node_t *node_at(const shipsim__config_file *file, const char *path)
+/* A NUL-terminated copy of a scalar's text, or NULL when out of memory. */
+static char *scalar_text(const shipsim_config_yaml_node *node)
 {
-  const yaml_node_t *node = shipsim__config_node(file, 1);
-  const char *s = path;
-  while (node != NULL && *s != '\0') {
-    if (*s == '.') {
-      s++;
-      continue;
-    }
-    if (*s == '[') {
-      char *end = NULL;
-      unsigned long index = strtoul(s + 1, &end, 10);
-      if (end == NULL || *end != ']' || node->type != YAML_SEQUENCE_NODE)
-        return NULL;
-      s = end + 1;
-      const yaml_node_item_t *item = node->data.sequence.items.start + index;
-      if (item >= node->data.sequence.items.top)
-        return NULL;
-      node = shipsim__config_node(file, *item);
-      continue;
-    }
-    size_t n = strcspn(s, ".[");
-    if (node->type != YAML_MAPPING_NODE)
-      return NULL;
-    const yaml_node_t *found = NULL;
-    for (const yaml_node_pair_t *pair = node->data.mapping.pairs.start;
-         pair < node->data.mapping.pairs.top && found == NULL; pair++) {
-      const yaml_node_t *key = shipsim__config_node(file, pair->key);
-      if (key != NULL && key->type == YAML_SCALAR_NODE && key->data.scalar.length == n &&
-          memcmp(key->data.scalar.value, s, n) == 0)
-        found = shipsim__config_node(file, pair->value);
-    }
-    node = found;
-    s += n;
-  }
-  return node;
-}
-
-static char *scalar_text(const yaml_node_t *node)
-{
-  char *text = malloc(node->data.scalar.length + 1);
+  char *text = malloc(node->length + 1);
   if (text != NULL) {
-    memcpy(text, node->data.scalar.value, node->data.scalar.length);
-    text[node->data.scalar.length] = '\0';
+    memcpy(text, node->text, node->length);
+    text[node->length] = '\0';
   }
   return text;
 }
@@ -465,34 +427,30 @@ static int load_where(loader *l, unsigned i, script_expect *e)
 {
   char path[64];
   snprintf(path, sizeof path, "steps[%u].expect.where", i);
-  const yaml_node_t *where = node_at(l->file, path);
-  if (where == NULL)
+  shipsim_config_yaml_node where = shipsim_config_yaml_find(l->yaml, path);
+  if (where.kind == SHIPSIM_CONFIG_YAML_ABSENT)
     return SHIPSIM_OK;
-  if (where->type != YAML_MAPPING_NODE || where->data.mapping.pairs.top ==
-                                              where->data.mapping.pairs.start)
+  if (where.kind != SHIPSIM_CONFIG_YAML_MAPPING || where.entries == 0)
     return refuse_step(l, i, "expect.where",
                        "expected a mapping of field paths to values, e.g. "
                        "{vessel_id: tug}");
-  size_t count = (size_t)(where->data.mapping.pairs.top - where->data.mapping.pairs.start);
-  e->where = calloc(count, sizeof *e->where);
+  e->where = calloc(where.entries, sizeof *e->where);
   if (e->where == NULL)
     return SHIPSIM_E_NOMEM;
-  for (const yaml_node_pair_t *pair = where->data.mapping.pairs.start;
-       pair < where->data.mapping.pairs.top; pair++) {
-    const yaml_node_t *key = shipsim__config_node(l->file, pair->key);
-    const yaml_node_t *value = shipsim__config_node(l->file, pair->value);
-    if (key == NULL || value == NULL || key->type != YAML_SCALAR_NODE ||
-        value->type != YAML_SCALAR_NODE) {
+  for (size_t k = 0; k < where.entries; k++) {
+    shipsim_config_yaml_node key, value;
+    shipsim_config_yaml_entry(l->yaml, path, k, &key, &value);
+    if (key.kind != SHIPSIM_CONFIG_YAML_SCALAR || value.kind != SHIPSIM_CONFIG_YAML_SCALAR) {
       int result = refuse_step(l, i, "expect.where",
                                "each condition is 'field: value' with a single value");
-      if (value != NULL)
-        l->diag->line = (unsigned)value->start_mark.line + 1u;
+      if (value.kind != SHIPSIM_CONFIG_YAML_ABSENT)
+        l->diag->line = value.line;
       return result;
     }
     script_condition *c = &e->where[e->where_count++];
-    c->field = scalar_text(key);
-    c->value = scalar_text(value);
-    c->line = (unsigned)key->start_mark.line + 1u;
+    c->field = scalar_text(&key);
+    c->value = scalar_text(&value);
+    c->line = key.line;
     if (c->field == NULL || c->value == NULL)
       return SHIPSIM_E_NOMEM;
   }
@@ -508,7 +466,7 @@ static int load_expect(loader *l, unsigned i, const raw_expect *r, script_expect
   if (r->field[0] == '\0')
     return refuse_step(l, i, "expect.field", "expected a field path, e.g. rudders[0].angle");
   snprintf(l->field, sizeof l->field, "steps[%u].expect.field", i);
-  e->field_line = shipsim__config_locate(l->file, l->field, SHIPSIM__LOCATE_VALUE);
+  e->field_line = shipsim_config_yaml_line(l->yaml, l->field, SHIPSIM_CONFIG_YAML_VALUE);
 
   const char *given[12];
   unsigned n = 0;
@@ -836,7 +794,7 @@ static int load_step(loader *l, unsigned i, const raw_step *r, int last_command,
     return refuse_step(l, i, "", "a step needs one of helm, thrusters, control, simulation, "
                        "expect, expect_event, expect_refusal, silence, hold");
   snprintf(l->field, sizeof l->field, "steps[%u]", i);
-  step->line = shipsim__config_locate(l->file, l->field, SHIPSIM__LOCATE_KEY);
+  step->line = shipsim_config_yaml_line(l->yaml, l->field, SHIPSIM_CONFIG_YAML_KEY);
   if (!copy_into(r->name, &step->name) || !copy_into(r->vessel, &step->vessel) ||
       !copy_into(r->station, &step->station))
     return SHIPSIM_E_NOMEM;
@@ -957,7 +915,7 @@ static int load_stations(loader *l, const raw_script *raw, script *s)
       snprintf(l->field, sizeof l->field, "stations[%u].id", k);
       shipsim_diagnostic_set(l->diag, l->field, "%s", twice ? "this station id is given twice"
                                                              : "expected a station id");
-      shipsim__config_diagnostic_place(l->file, l->diag);
+      shipsim_config_yaml_place(l->yaml, l->diag);
       return SHIPSIM_E_CONFIG;
     }
   }
@@ -973,7 +931,7 @@ static int build(loader *l, const raw_script *raw, script *s)
   if (!(isfinite(s->timeout_s) && s->timeout_s > 0.0)) {
     shipsim_diagnostic_set(l->diag, "timeout", "expected wall-clock seconds > 0, got %g",
                            s->timeout_s);
-    shipsim__config_diagnostic_place(l->file, l->diag);
+    shipsim_config_yaml_place(l->yaml, l->diag);
     return SHIPSIM_E_CONFIG;
   }
   int stations = load_stations(l, raw, s);
@@ -1031,17 +989,8 @@ static int build(loader *l, const raw_script *raw, script *s)
  * The pitfall of YAML flow style: in `expect: {field: rudders[0].angle}` the '[' opens a
  * list. When a syntax error is on a line with '{' and an unquoted path with '[', say so.
  */
-static void add_flow_hint(const shipsim__config_file *file, shipsim_diagnostic *diag)
+static void add_flow_hint(const char *line, size_t length, shipsim_diagnostic *diag)
 {
-  const char *line = file->text;
-  for (unsigned n = 1; line != NULL && n < diag->line; n++) {
-    line = strchr(line, '\n');
-    if (line != NULL)
-      line++;
-  }
-  if (line == NULL || diag->line == 0)
-    return;
-  size_t length = strcspn(line, "\n");
   const char *brace = memchr(line, '{', length);
   bool path_with_index = false;
   for (size_t k = 1; k < length && brace != NULL; k++)
@@ -1057,32 +1006,23 @@ static void add_flow_hint(const shipsim__config_file *file, shipsim_diagnostic *
 int script_load(const char *path, script **out, shipsim_diagnostic *diag)
 {
   shipsim_diagnostic scratch;
-  shipsim__config_file file;
-  raw_script *raw = NULL;
+  shipsim_config_yaml *yaml = NULL;
   script *s = NULL;
   int result;
 
   if (diag == NULL)
     diag = &scratch;
   shipsim_diagnostic_clear(diag);
-  result = shipsim__config_file_read(path, &file, diag);
+  result = shipsim_config_yaml_load(path, &script_schema, add_flow_hint, &yaml, diag);
   if (result != SHIPSIM_OK)
     return result;
-  result = shipsim__config_document_parse(&file, diag);
-  if (result != SHIPSIM_OK) {
-    add_flow_hint(&file, diag);
-    goto release_file;
-  }
-  result = shipsim__config_cyaml_load(&file, &script_schema, (void **)&raw, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
 
   s = calloc(1, sizeof *s);
   if (s == NULL || (s->path = copy_text(path)) == NULL) {
     result = SHIPSIM_E_NOMEM;
   } else {
-    loader l = {.file = &file, .diag = diag};
-    result = build(&l, raw, s);
+    loader l = {.yaml = yaml, .diag = diag};
+    result = build(&l, shipsim_config_yaml_data(yaml), s);
   }
   if (result == SHIPSIM_E_NOMEM) {
     shipsim_diagnostic_clear(diag);
@@ -1094,9 +1034,7 @@ int script_load(const char *path, script **out, shipsim_diagnostic *diag)
     s = NULL;
   }
   script_free(&s);
-  shipsim__config_cyaml_free(&script_schema, raw);
-release_file:
-  shipsim__config_file_release(&file);
+  shipsim_config_yaml_free(&yaml);
   return result;
 }
 

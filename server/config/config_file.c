@@ -23,18 +23,6 @@
 #define SHIPSIM_SOURCE_CONFIG_DIR "config"
 #endif
 
-int shipsim__config_refuse(shipsim_diagnostic *diag, const char *field, const char *format,
-                           ...)
-{
-  char message[sizeof diag->message];
-  va_list args;
-  va_start(args, format);
-  vsnprintf(message, sizeof message, format, args);
-  va_end(args);
-  shipsim_diagnostic_set(diag, field, "%s", message);
-  return SHIPSIM_E_CONFIG;
-}
-
 static int refuse_io(shipsim_diagnostic *diag, const char *path, const char *what, int error)
 {
   if (diag != NULL) {

@@ -1,7 +1,7 @@
 /*
- * config_internal.h — private seams of the config library (server/config/).
- *
- * A file goes through these steps, each in its own source file:
+ * config_internal.h — private seams of the config library (server/config/). The public
+ * face of the pipeline is shipsim/config_yaml.h (config_yaml.c); a file goes through
+ * these steps, each in its own source file:
  *
  *   config_file.c    read the whole file into memory (SHIPSIM_E_IO on failure), paths
  *   config_locate.c  parse it with libyaml into a node tree: YAML syntax errors and
@@ -27,6 +27,7 @@
 #include <yaml.h>
 
 #include "shipsim/config.h"
+#include "shipsim/config_yaml.h"
 
 /* A YAML file held in memory, with its libyaml node tree once parsed. */
 typedef struct shipsim__config_file {
@@ -36,6 +37,13 @@ typedef struct shipsim__config_file {
   yaml_document_t document;    /* valid when has_document */
   bool has_document;
 } shipsim__config_file;
+
+/* What shipsim/config_yaml.h hands out: a file and the object libcyaml made of it. */
+struct shipsim_config_yaml {
+  shipsim__config_file file;
+  const cyaml_schema_value_t *schema;   /* not owned */
+  void *data;                           /* the libcyaml tree; owned */
+};
 
 /* ---- config_file.c ---------------------------------------------------------------- */
 
@@ -49,13 +57,6 @@ int shipsim__config_file_read(const char *path, shipsim__config_file *file,
 
 /* Free the text and the node tree; the object can be read into again. */
 void shipsim__config_file_release(shipsim__config_file *file);
-
-/*
- * Set diag->field and a printf-style message, and return SHIPSIM_E_CONFIG: the one way
- * the loaders refuse a value they found while copying the file into the public structs.
- */
-int shipsim__config_refuse(shipsim_diagnostic *diag, const char *field, const char *format,
-                           ...) __attribute__((format(printf, 3, 4)));
 
 /*
  * Write into buffer the directory part of path ("a/b/c.yaml" -> "a/b", "c.yaml" -> ".").
@@ -90,32 +91,24 @@ void shipsim__config_free_motion_rao(shipsim_motion_rao **table);
  */
 int shipsim__config_document_parse(shipsim__config_file *file, shipsim_diagnostic *diag);
 
-typedef enum shipsim__locate_mode {
-  SHIPSIM__LOCATE_VALUE, /* the line where the value of the field starts */
-  SHIPSIM__LOCATE_KEY    /* the line of the key itself (of the entry, for "[i]") */
-} shipsim__locate_mode;
-
 /*
  * The 1-based line of the field at `path` ("particulars.mass", "fossen.added_mass[1][2]",
- * "" for the whole document). When the path leaves the tree early (a member that is not
- * written, because it took its default), the line of the deepest node that exists is
- * returned. 0 when there is no document at all.
+ * "" for the whole document), of its value or its key (shipsim_config_yaml_at). When the
+ * path leaves the tree early (a member that is not written, because it took its default),
+ * the line of the deepest node that exists is returned. 0 when there is no document at all.
  */
 unsigned shipsim__config_locate(const shipsim__config_file *file, const char *path,
-                                shipsim__locate_mode mode);
+                                shipsim_config_yaml_at at);
 
 /* Node `index` (1-based, 1 = root) of the parsed tree, or NULL. */
 const yaml_node_t *shipsim__config_node(const shipsim__config_file *file, int index);
 
+/* The node at the field path, or NULL when the path leaves the tree (or no document). */
+const yaml_node_t *shipsim__config_node_at(const shipsim__config_file *file,
+                                           const char *path);
+
 /* The number of entries of the sequence at path, or -1 if there is no sequence there. */
 long shipsim__config_entries(const shipsim__config_file *file, const char *path);
-
-/*
- * Finish a diagnostic from a semantic check: set diag->file to the file's path and, when
- * diag->line is 0, diag->line to the line of diag->field.
- */
-void shipsim__config_diagnostic_place(const shipsim__config_file *file,
-                                      shipsim_diagnostic *diag);
 
 /* ---- config_scalars.c ------------------------------------------------------------ */
 

@@ -281,34 +281,33 @@ static void follow(const shipsim__config_file *file, const char *path,
 }
 
 unsigned shipsim__config_locate(const shipsim__config_file *file, const char *path,
-                                shipsim__locate_mode mode)
+                                shipsim_config_yaml_at at)
 {
   if (!file->has_document)
     return 0;
   const yaml_node_t *node;
   unsigned key_line;
   follow(file, path, &node, &key_line);
-  if (node == NULL || mode == SHIPSIM__LOCATE_KEY)
+  if (node == NULL || at == SHIPSIM_CONFIG_YAML_KEY)
     return key_line;
   return line_of(node);
 }
 
-long shipsim__config_entries(const shipsim__config_file *file, const char *path)
+const yaml_node_t *shipsim__config_node_at(const shipsim__config_file *file,
+                                           const char *path)
 {
   if (!file->has_document)
-    return -1;
+    return NULL;
   const yaml_node_t *node;
   unsigned key_line;
   follow(file, path, &node, &key_line);
+  return node;
+}
+
+long shipsim__config_entries(const shipsim__config_file *file, const char *path)
+{
+  const yaml_node_t *node = shipsim__config_node_at(file, path);
   if (node == NULL || node->type != YAML_SEQUENCE_NODE)
     return -1;
   return node->data.sequence.items.top - node->data.sequence.items.start;
-}
-
-void shipsim__config_diagnostic_place(const shipsim__config_file *file,
-                                      shipsim_diagnostic *diag)
-{
-  snprintf(diag->file, sizeof diag->file, "%s", file->path);
-  if (diag->line == 0)
-    diag->line = shipsim__config_locate(file, diag->field, SHIPSIM__LOCATE_VALUE);
 }

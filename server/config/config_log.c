@@ -385,7 +385,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
     frames_path(refusal, mapping_depth, path, sizeof path);
     join_field(field, sizeof field, path, key);
     if (unknown_key) {
-      diag->line = shipsim__config_locate(file, field, SHIPSIM__LOCATE_KEY);
+      diag->line = shipsim__config_locate(file, field, SHIPSIM_CONFIG_YAML_KEY);
       if (mapping != NULL && mapping->type == CYAML_MAPPING) {
         const char *suggestion = closest_key(mapping, key);
         char keys[300];
@@ -399,7 +399,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
         shipsim_diagnostic_set(diag, field, "unknown key");
       }
     } else if (missing_key) {
-      diag->line = shipsim__config_locate(file, path, SHIPSIM__LOCATE_KEY);
+      diag->line = shipsim__config_locate(file, path, SHIPSIM_CONFIG_YAML_KEY);
       const cyaml_schema_field_t *entry = NULL;
       if (mapping != NULL && mapping->type == CYAML_MAPPING)
         for (entry = mapping->mapping.fields; entry->key != NULL; entry++)
@@ -409,7 +409,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
                sizeof expected);
       shipsim_diagnostic_set(diag, field, "required key is missing (expected %s)", expected);
     } else {
-      diag->line = shipsim__config_locate(file, field, SHIPSIM__LOCATE_KEY);
+      diag->line = shipsim__config_locate(file, field, SHIPSIM_CONFIG_YAML_KEY);
       shipsim_diagnostic_set(diag, field, "key written twice in the same mapping");
     }
     return;
@@ -419,7 +419,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
   const cyaml_schema_value_t *schema = schema_at(top, refusal, value_depth);
   describe(schema, false, expected, sizeof expected);
   if (about_a_count) {
-    diag->line = shipsim__config_locate(file, path, SHIPSIM__LOCATE_VALUE);
+    diag->line = shipsim__config_locate(file, path, SHIPSIM_CONFIG_YAML_VALUE);
     long entries = shipsim__config_entries(file, path);
     if (entries >= 0)
       shipsim_diagnostic_set(diag, path, "expected %s, got %ld", expected, entries);
@@ -430,7 +430,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
 
   diag->line = innermost != NULL && innermost->line > 0
                    ? innermost->line
-                   : shipsim__config_locate(file, path, SHIPSIM__LOCATE_VALUE);
+                   : shipsim__config_locate(file, path, SHIPSIM_CONFIG_YAML_VALUE);
   if (strncmp(message, "Invalid ", 8) == 0 && (rest = strstr(message, " value: ")) != NULL) {
     shipsim_diagnostic_set(diag, path, "expected %s%s got '%s'", expected,
                            strchr(expected, ',') != NULL ? ";" : ",", rest + 8);

@@ -298,11 +298,11 @@ static int check_implied_flag(const bool *flag, bool present, unsigned index,
     return SHIPSIM_OK;
   snprintf(field, sizeof field, "timeline[%u].%s", index, flag_name);
   if (*flag)
-    return shipsim__config_refuse(diag, field, "%s: true but %s is not given; write %s "
-                                  "(%s can be left out)", flag_name, value_name, value_name,
-                                  flag_name);
-  return shipsim__config_refuse(diag, field, "%s: false contradicts the %s given; leave out "
-                                "one of them", flag_name, value_name);
+    return shipsim_config_refuse(diag, field, "%s: true but %s is not given; write %s "
+                                 "(%s can be left out)", flag_name, value_name, value_name,
+                                 flag_name);
+  return shipsim_config_refuse(diag, field, "%s: false contradicts the %s given; leave out "
+                               "one of them", flag_name, value_name);
 }
 
 /* Copy a written sea list into the environment (at most SHIPSIM_MAX_SEA_SYSTEMS entries;
@@ -315,7 +315,7 @@ static void copy_sea(const shipsim_sea_system_config *sea, unsigned count,
     environment->sea[i] = sea[i];
 }
 
-static int build_event(const shipsim__config_file *file, const raw_event *raw, unsigned index,
+static int build_event(const shipsim_config_yaml *yaml, const raw_event *raw, unsigned index,
                        shipsim_environment_config *in_force, shipsim_timeline_event *event,
                        shipsim_diagnostic *diag)
 {
@@ -366,14 +366,14 @@ static int build_event(const shipsim__config_file *file, const raw_event *raw, u
    * gives no entries for both `sea: []` and a missing key, so the node tree decides. */
   char path[64];
   snprintf(path, sizeof path, "timeline[%u].environment.sea", index);
-  if (shipsim__config_entries(file, path) >= 0)
+  if (shipsim_config_yaml_find(yaml, path).kind == SHIPSIM_CONFIG_YAML_LIST)
     copy_sea(change->sea, change->sea_count, in_force);
   *event->environment = *in_force;
   return SHIPSIM_OK;
 }
 
 /* Fill *scenario (zeroed) from raw. On error *scenario may hold part of it: free it. */
-static int build_scenario(const shipsim__config_file *file, const raw_scenario *raw,
+static int build_scenario(const shipsim_config_yaml *yaml, const raw_scenario *raw,
                           const char *path, shipsim_scenario *scenario,
                           shipsim_diagnostic *diag)
 {
@@ -415,7 +415,7 @@ static int build_scenario(const shipsim__config_file *file, const raw_scenario *
       return SHIPSIM_E_NOMEM;
     for (unsigned i = 0; i < raw->timeline_count; i++) {
       scenario->timeline_count = i + 1;
-      int result = build_event(file, &raw->timeline[i], i, &in_force, &scenario->timeline[i],
+      int result = build_event(yaml, &raw->timeline[i], i, &in_force, &scenario->timeline[i],
                                diag);
       if (result != SHIPSIM_OK)
         return result;
@@ -426,8 +426,8 @@ static int build_scenario(const shipsim__config_file *file, const raw_scenario *
 
 /* ---- the vessels it names ------------------------------------------------------------ */
 
-static int load_vessels(const shipsim__config_file *file, shipsim_scenario *scenario,
-                        shipsim_diagnostic *diag)
+static int load_vessels(const shipsim_config_yaml *yaml, const char *path,
+                        shipsim_scenario *scenario, shipsim_diagnostic *diag)
 {
   for (unsigned i = 0; i < scenario->vessel_count; i++) {
     shipsim_scenario_vessel *vessel = &scenario->vessels[i];
@@ -435,37 +435,37 @@ static int load_vessels(const shipsim__config_file *file, shipsim_scenario *scen
     char vessel_path[4096];
     struct stat info;
     snprintf(field, sizeof field, "vessels[%u].vessel", i);
-    unsigned line = shipsim__config_locate(file, field, SHIPSIM__LOCATE_VALUE);
+    unsigned line = shipsim_config_yaml_line(yaml, field, SHIPSIM_CONFIG_YAML_VALUE);
 
     if (vessel->vessel == NULL || vessel->vessel[0] == '\0')
       continue; /* shipsim_scenario_check refuses it */
-    if (shipsim__config_vessel_path(file->path, vessel->vessel, vessel_path,
-                                    sizeof vessel_path) != SHIPSIM_OK) {
+    if (shipsim__config_vessel_path(path, vessel->vessel, vessel_path, sizeof vessel_path) !=
+        SHIPSIM_OK) {
       shipsim_diagnostic_clear(diag);
       diag->line = line;
-      shipsim__config_diagnostic_place(file, diag);
-      return shipsim__config_refuse(diag, field, "the path of vessel '%s' is too long",
-                                    vessel->vessel);
+      shipsim_config_yaml_place(yaml, diag);
+      return shipsim_config_refuse(diag, field, "the path of vessel '%s' is too long",
+                                   vessel->vessel);
     }
     if (stat(vessel_path, &info) != 0) {
       shipsim_diagnostic_clear(diag);
       diag->line = line;
-      shipsim__config_diagnostic_place(file, diag);
+      shipsim_config_yaml_place(yaml, diag);
       const char *vessel_dir = getenv("SHIPSIM_VESSEL_DIR");
       bool from_env = vessel_dir != NULL && vessel_dir[0] != '\0' &&
                       strchr(vessel->vessel, '/') == NULL &&
                       strstr(vessel->vessel, ".yaml") == NULL;
-      return shipsim__config_refuse(diag, field, "vessel file '%s' does not exist (vessel "
-                                    "'%s' of vessel id '%s'%s)", vessel_path, vessel->vessel,
-                                    vessel->id != NULL ? vessel->id : "",
-                                    from_env ? "; SHIPSIM_VESSEL_DIR is set" : "");
+      return shipsim_config_refuse(diag, field, "vessel file '%s' does not exist (vessel "
+                                   "'%s' of vessel id '%s'%s)", vessel_path, vessel->vessel,
+                                   vessel->id != NULL ? vessel->id : "",
+                                   from_env ? "; SHIPSIM_VESSEL_DIR is set" : "");
     }
     int result = shipsim_config_load_vessel(vessel_path, &vessel->config, diag);
     if (result != SHIPSIM_OK) {
       /* The vessel's own file, line and field stay; say which scenario line named it. */
       char reference[sizeof diag->message];
       snprintf(reference, sizeof reference, " (vessel '%s' named by %s:%u, field '%s')",
-               vessel->vessel, file->path, line, field);
+               vessel->vessel, path, line, field);
       size_t used = strlen(diag->message);
       size_t room = sizeof diag->message - used;
       if (strlen(reference) < room)
@@ -505,8 +505,7 @@ int shipsim_config_load_scenario(const char *path, shipsim_scenario **out,
                                  shipsim_diagnostic *diag)
 {
   shipsim_diagnostic scratch;
-  shipsim__config_file file;
-  raw_scenario *raw = NULL;
+  shipsim_config_yaml *yaml = NULL;
   shipsim_scenario *scenario = NULL;
   int result;
 
@@ -517,30 +516,26 @@ int shipsim_config_load_scenario(const char *path, shipsim_scenario **out,
     shipsim_diagnostic_set(diag, NULL, "no scenario file given");
     return SHIPSIM_E_INVALID;
   }
-  result = shipsim__config_file_read(path, &file, diag);
+  result = shipsim_config_yaml_load(path, &scenario_schema, NULL, &yaml, diag);
   if (result != SHIPSIM_OK)
     return result;
-  result = shipsim__config_document_parse(&file, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
-  result = shipsim__config_cyaml_load(&file, &scenario_schema, (void **)&raw, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
 
   scenario = calloc(1, sizeof *scenario);
-  result = scenario != NULL ? build_scenario(&file, raw, path, scenario, diag) : SHIPSIM_E_NOMEM;
+  result = scenario != NULL
+               ? build_scenario(yaml, shipsim_config_yaml_data(yaml), path, scenario, diag)
+               : SHIPSIM_E_NOMEM;
   if (result == SHIPSIM_E_CONFIG) {
-    shipsim__config_diagnostic_place(&file, diag);
+    shipsim_config_yaml_place(yaml, diag);
     goto free_scenario;
   }
   if (result == SHIPSIM_OK) {
     /* Vessel diagnostics are placed in the vessel's file by the vessel loader. */
-    result = load_vessels(&file, scenario, diag);
+    result = load_vessels(yaml, path, scenario, diag);
     if (result == SHIPSIM_OK) {
       shipsim_diagnostic_clear(diag);
       result = shipsim_scenario_check(scenario, diag);
       if (result == SHIPSIM_E_CONFIG)
-        shipsim__config_diagnostic_place(&file, diag);
+        shipsim_config_yaml_place(yaml, diag);
     }
   }
   if (result == SHIPSIM_E_NOMEM) {
@@ -555,8 +550,6 @@ int shipsim_config_load_scenario(const char *path, shipsim_scenario **out,
 
 free_scenario:
   shipsim_config_free_scenario(&scenario);
-  shipsim__config_cyaml_free(&scenario_schema, raw);
-release_file:
-  shipsim__config_file_release(&file);
+  shipsim_config_yaml_free(&yaml);
   return result;
 }

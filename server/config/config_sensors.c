@@ -85,8 +85,8 @@ int shipsim__config_build_sensors(const shipsim__raw_sensors *raw,
       char field[64];
       snprintf(field, sizeof field, "sensors.%s", kinds[k]);
       free(c);
-      return shipsim__config_refuse(diag, field, "at most %d sensors of a kind, got %u",
-                                    SHIPSIM_MAX_SENSORS_PER_KIND, raw->count[k]);
+      return shipsim_config_refuse(diag, field, "at most %d sensors of a kind, got %u",
+                                   SHIPSIM_MAX_SENSORS_PER_KIND, raw->count[k]);
     }
     c->count[k] = raw->count[k];
     for (unsigned i = 0; i < raw->count[k]; i++) {
@@ -107,7 +107,7 @@ int shipsim__config_build_sensors(const shipsim__raw_sensors *raw,
           char field[64];
           snprintf(field, sizeof field, "sensors.%s[%u].quality", kinds[k], i);
           free(c);
-          return shipsim__config_refuse(diag, field, "only a GNSS reports differential or rtk");
+          return shipsim_config_refuse(diag, field, "only a GNSS reports differential or rtk");
         }
         s->nominal_quality = (shipsim_sensor_quality)*r->quality;
       }

@@ -480,9 +480,9 @@ static int build_propulsor(const raw_propulsor *raw, unsigned index,
     if (raw->value.controllable_pitch && given->pitch_ratio == NULL) {
       char field[sizeof diag->field];
       snprintf(field, sizeof field, "propulsors[%u].telegraph[%u].pitch_ratio", index, j);
-      return shipsim__config_refuse(diag, field,
-                                    "required for a controllable-pitch propeller "
-                                    "(controllable_pitch: true): the P/D of this step");
+      return shipsim_config_refuse(diag, field,
+                                   "required for a controllable-pitch propeller "
+                                   "(controllable_pitch: true): the P/D of this step");
     }
   }
   return SHIPSIM_OK;
@@ -498,10 +498,10 @@ static int load_motion_rao(const char *vessel_path, shipsim_seakeeping_config *s
     snprintf(path, sizeof path, "%s", name);
   } else {
     if (shipsim__config_dirname(vessel_path, directory, sizeof directory) != SHIPSIM_OK)
-      return shipsim__config_refuse(diag, "seakeeping.motion_rao", "the vessel's path is too long");
+      return shipsim_config_refuse(diag, "seakeeping.motion_rao", "the vessel's path is too long");
     int needed = snprintf(path, sizeof path, "%s/%s", directory, name);
     if (needed < 0 || (size_t)needed >= sizeof path)
-      return shipsim__config_refuse(diag, "seakeeping.motion_rao", "the path is too long");
+      return shipsim_config_refuse(diag, "seakeeping.motion_rao", "the path is too long");
   }
   shipsim_diagnostic inner;
   shipsim_diagnostic_clear(&inner);
@@ -511,9 +511,9 @@ static int load_motion_rao(const char *vessel_path, shipsim_seakeeping_config *s
   if (rc != SHIPSIM_OK) {
     /* The table's own file and line, named in the message of the vessel's field. */
     if (inner.line > 0)
-      return shipsim__config_refuse(diag, "seakeeping.motion_rao", "%s:%u: %s", inner.file,
-                                    inner.line, inner.message);
-    return shipsim__config_refuse(diag, "seakeeping.motion_rao", "%s: %s", path, inner.message);
+      return shipsim_config_refuse(diag, "seakeeping.motion_rao", "%s:%u: %s", inner.file,
+                                   inner.line, inner.message);
+    return shipsim_config_refuse(diag, "seakeeping.motion_rao", "%s: %s", path, inner.message);
   }
   return SHIPSIM_OK;
 }
@@ -672,8 +672,7 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
                                shipsim_diagnostic *diag)
 {
   shipsim_diagnostic scratch;
-  shipsim__config_file file;
-  raw_vessel *raw = NULL;
+  shipsim_config_yaml *yaml = NULL;
   shipsim_vessel_config *vessel = NULL;
   int result;
 
@@ -684,18 +683,13 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
     shipsim_diagnostic_set(diag, NULL, "no vessel file given");
     return SHIPSIM_E_INVALID;
   }
-  result = shipsim__config_file_read(path, &file, diag);
+  result = shipsim_config_yaml_load(path, &vessel_schema, NULL, &yaml, diag);
   if (result != SHIPSIM_OK)
     return result;
-  result = shipsim__config_document_parse(&file, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
-  result = shipsim__config_cyaml_load(&file, &vessel_schema, (void **)&raw, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
 
   vessel = calloc(1, sizeof *vessel);
-  result = vessel != NULL ? build_vessel(path, raw, vessel, diag) : SHIPSIM_E_NOMEM;
+  result = vessel != NULL ? build_vessel(path, shipsim_config_yaml_data(yaml), vessel, diag)
+                          : SHIPSIM_E_NOMEM;
   if (result == SHIPSIM_OK)
     result = shipsim_vessel_config_check(vessel, diag);
   if (result == SHIPSIM_E_NOMEM) {
@@ -704,7 +698,7 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
     goto free_vessel;
   }
   if (result != SHIPSIM_OK) {
-    shipsim__config_diagnostic_place(&file, diag);
+    shipsim_config_yaml_place(yaml, diag);
     goto free_vessel;
   }
   shipsim_diagnostic_clear(diag);
@@ -713,8 +707,6 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
 
 free_vessel:
   shipsim_config_free_vessel(&vessel);
-  shipsim__config_cyaml_free(&vessel_schema, raw);
-release_file:
-  shipsim__config_file_release(&file);
+  shipsim_config_yaml_free(&yaml);
   return result;
 }
