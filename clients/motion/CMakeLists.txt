@@ -18,8 +18,6 @@ add_library(shipsim_motion STATIC
   motion_datagram.c
   motion_console.c)
 target_include_directories(shipsim_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(shipsim_motion PRIVATE
-  SHIPSIM_SOURCE_CONFIG_DIR="${SHIPSIM_SOURCE_CONFIG_DIR}")
 target_link_libraries(shipsim_motion PUBLIC shipsim_config ${MATH_LIBRARY}
                       PRIVATE shipsim_warnings)
 

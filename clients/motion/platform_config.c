@@ -65,14 +65,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "motion_math.h"
 #include "shipsim/config_yaml.h"
-
-#ifndef SHIPSIM_SOURCE_CONFIG_DIR
-#define SHIPSIM_SOURCE_CONFIG_DIR "config"
-#endif
 
 #define DEG SHIPSIM_MOTION_DEG
 
@@ -367,41 +362,7 @@ free_config:
   return result;
 }
 
-static bool is_regular_file(const char *path)
-{
-  struct stat info;
-  return stat(path, &info) == 0 && S_ISREG(info.st_mode);
-}
-
 int shipsim_platform_config_find(const char *name, char *buffer, size_t size)
 {
-  if (name == NULL || name[0] == '\0' || buffer == NULL || size == 0)
-    return SHIPSIM_E_INVALID;
-  if (is_regular_file(name)) {
-    int n = snprintf(buffer, size, "%s", name);
-    return n >= 0 && (size_t)n < size ? SHIPSIM_OK : SHIPSIM_E_RANGE;
-  }
-  size_t length = strlen(name);
-  const char *suffix = length > 5 && strcmp(name + length - 5, ".yaml") == 0 ? "" : ".yaml";
-  char config_platforms[4096] = "";
-  const char *config_dir = getenv("SHIPSIM_CONFIG_DIR");
-  if (config_dir != NULL && config_dir[0] != '\0')
-    snprintf(config_platforms, sizeof config_platforms, "%s/platforms", config_dir);
-  const char *directories[] = {
-      getenv("SHIPSIM_PLATFORM_DIR"),
-      config_platforms,
-      "./config/platforms",
-      SHIPSIM_SOURCE_CONFIG_DIR "/platforms",
-  };
-  for (size_t i = 0; i < sizeof directories / sizeof directories[0]; i++) {
-    char candidate[4096];
-    if (directories[i] == NULL || directories[i][0] == '\0')
-      continue;
-    int n = snprintf(candidate, sizeof candidate, "%s/%s%s", directories[i], name, suffix);
-    if (n < 0 || (size_t)n >= sizeof candidate || !is_regular_file(candidate))
-      continue;
-    n = snprintf(buffer, size, "%s", candidate);
-    return n >= 0 && (size_t)n < size ? SHIPSIM_OK : SHIPSIM_E_RANGE;
-  }
-  return SHIPSIM_E_NOT_FOUND;
+  return shipsim_config_find_file(name, "platforms", "SHIPSIM_PLATFORM_DIR", buffer, size);
 }

@@ -118,6 +118,19 @@ bool shipsim_config_yaml_entry(const shipsim_config_yaml *yaml, const char *path
                                size_t index, shipsim_config_yaml_node *key,
                                shipsim_config_yaml_node *value);
 
+/* ---- finding a file ------------------------------------------------------------------ */
+
+/*
+ * Find a config file by name: `name` itself when it is an existing file; otherwise the
+ * first existing <dir>/<name>.yaml (".yaml" not doubled) for dir in $<dir_variable>,
+ * $SHIPSIM_CONFIG_DIR/<kind>, ./config/<kind> and the source tree's config/<kind>
+ * (kind "scenarios", "platforms"...). Writes the path into buffer; returns SHIPSIM_OK,
+ * SHIPSIM_E_NOT_FOUND if none, SHIPSIM_E_RANGE if buffer is too small, SHIPSIM_E_INVALID
+ * for a NULL or empty name or no buffer.
+ */
+int shipsim_config_find_file(const char *name, const char *kind, const char *dir_variable,
+                             char *buffer, size_t size);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,15 +1,16 @@
 /*
  * config_file.c — reading a config file into memory, and the paths between files:
- * where a scenario's vessel files are, and where a scenario named on the command line is.
+ * where a scenario's vessel files are, and where a file named on the command line is.
  *
  *   vessel `name` in scenario S   ->  $SHIPSIM_VESSEL_DIR/name.yaml   if that is set
  *                                     dirname(S)/../vessels/name.yaml  otherwise
  *   vessel `a/b.yaml`, `b.yaml`   ->  dirname(S)/a/b.yaml (a path relative to S;
  *                                     an absolute path is used as it is)
- *   scenario `name`               ->  name itself if it is an existing file, else the
- *                                     first existing <dir>/name.yaml for dir in
- *                                     $SHIPSIM_SCENARIO_DIR, $SHIPSIM_CONFIG_DIR/scenarios,
- *                                     ./config/scenarios, SHIPSIM_SOURCE_CONFIG_DIR/scenarios
+ *   `name` of a KIND (scenarios,  ->  name itself if it is an existing file, else the
+ *   platforms...)                     first existing <dir>/name.yaml for dir in
+ *                                     $<KIND's variable>, $SHIPSIM_CONFIG_DIR/KIND,
+ *                                     ./config/KIND, SHIPSIM_SOURCE_CONFIG_DIR/KIND
+ *                                     (scenarios: $SHIPSIM_SCENARIO_DIR)
  */
 #include "config_internal.h"
 
@@ -143,7 +144,8 @@ static bool is_regular_file(const char *path)
   return stat(path, &info) == 0 && S_ISREG(info.st_mode);
 }
 
-int shipsim_config_find_scenario(const char *name, char *buffer, size_t size)
+int shipsim_config_find_file(const char *name, const char *kind, const char *dir_variable,
+                             char *buffer, size_t size)
 {
   if (name == NULL || name[0] == '\0' || buffer == NULL || size == 0)
     return SHIPSIM_E_INVALID;
@@ -151,15 +153,18 @@ int shipsim_config_find_scenario(const char *name, char *buffer, size_t size)
     return join(buffer, size, name, "", "", "");
 
   const char *suffix = ends_with(name, ".yaml") ? "" : ".yaml";
-  char config_scenarios[4096] = "";
+  char config_kind[4096] = "";
   const char *config_dir = getenv("SHIPSIM_CONFIG_DIR");
   if (config_dir != NULL && config_dir[0] != '\0')
-    snprintf(config_scenarios, sizeof config_scenarios, "%s/scenarios", config_dir);
+    snprintf(config_kind, sizeof config_kind, "%s/%s", config_dir, kind);
+  char here_kind[4096], source_kind[4096];
+  snprintf(here_kind, sizeof here_kind, "./config/%s", kind);
+  snprintf(source_kind, sizeof source_kind, "%s/%s", SHIPSIM_SOURCE_CONFIG_DIR, kind);
   const char *directories[] = {
-    getenv("SHIPSIM_SCENARIO_DIR"),
-    config_scenarios,
-    "./config/scenarios",
-    SHIPSIM_SOURCE_CONFIG_DIR "/scenarios",
+    getenv(dir_variable),
+    config_kind,
+    here_kind,
+    source_kind,
   };
   for (size_t i = 0; i < sizeof directories / sizeof directories[0]; i++) {
     char candidate[4096];
@@ -171,4 +176,9 @@ int shipsim_config_find_scenario(const char *name, char *buffer, size_t size)
       return join(buffer, size, candidate, "", "", "");
   }
   return SHIPSIM_E_NOT_FOUND;
+}
+
+int shipsim_config_find_scenario(const char *name, char *buffer, size_t size)
+{
+  return shipsim_config_find_file(name, "scenarios", "SHIPSIM_SCENARIO_DIR", buffer, size);
 }
