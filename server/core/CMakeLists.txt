@@ -4,6 +4,7 @@ add_library(shipsim_core STATIC
   error.c
   commands.c
   geodesy.c
+  check_common.c
   vessel_config_check.c
   vessel_config_check_sea.c
   scenario_check.c

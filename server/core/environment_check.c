@@ -18,9 +18,9 @@
  *                                   shipsim_sea_system_check() in this depth ("sea[i].hs")
  */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 
+#include "check_common.h"
 #include "shipsim/environment.h"
 #include "shipsim/waves.h"
 
@@ -30,39 +30,19 @@
 #define MAX_DIRECTION_VARIATION_DEG 90.0
 #define MAX_DEPTH 11000.0
 
-__attribute__((format(printf, 3, 4)))
-static int refuse(shipsim_diagnostic *diag, const char *field, const char *format, ...)
-{
-  char message[sizeof diag->message];
-  va_list args;
-  va_start(args, format);
-  vsnprintf(message, sizeof message, format, args);
-  va_end(args);
-  shipsim_diagnostic_set(diag, field, "%s", message);
-  return SHIPSIM_E_RANGE;
-}
-
-static int between(double value, double low, double high, const char *unit, const char *field,
-                   shipsim_diagnostic *diag)
-{
-  if (!isfinite(value))
-    return refuse(diag, field, "must be a finite number, got %g", value);
-  if (value < low || value > high)
-    return refuse(diag, field, "must be between %g and %g %s, got %g", low, high, unit, value);
-  return SHIPSIM_OK;
-}
-
-static int finite(double value, const char *field, shipsim_diagnostic *diag)
-{
-  return isfinite(value) ? SHIPSIM_OK
-                         : refuse(diag, field, "must be a finite number, got %g", value);
-}
+/* The helpers of check_common.h: an environment's refusals are range errors, and its
+ * field names stand alone (no base). */
+#define refuse(diag, ...) shipsim__refuse(SHIPSIM_E_RANGE, diag, "", __VA_ARGS__)
+#define check_finite(value, field, diag) \
+  shipsim__check_finite(SHIPSIM_E_RANGE, value, "", field, diag)
+#define check_between(value, low, high, unit, field, diag) \
+  shipsim__check_between(SHIPSIM_E_RANGE, value, low, high, unit, "", field, diag)
 
 static int check_air_and_current(const shipsim_environment_config *c, shipsim_diagnostic *diag)
 {
   int rc;
-  if ((rc = between(c->wind_speed, 0.0, MAX_WIND_SPEED, "m/s", "wind_speed", diag)) ||
-      (rc = finite(c->wind_direction_deg, "wind_direction_deg", diag)))
+  if ((rc = check_between(c->wind_speed, 0.0, MAX_WIND_SPEED, "m/s", "wind_speed", diag)) ||
+      (rc = check_finite(c->wind_direction_deg, "wind_direction_deg", diag)))
     return rc;
   if ((int)c->gust_spectrum < SHIPSIM_GUST_NONE || c->gust_spectrum > SHIPSIM_GUST_DAVENPORT)
     return refuse(diag, "gust_spectrum", "unknown gust spectrum %d", (int)c->gust_spectrum);
@@ -71,12 +51,14 @@ static int check_air_and_current(const shipsim_environment_config *c, shipsim_di
     return refuse(diag, "gust_components", "must be from 10 to %d (leave it out for %d), got %u",
                   SHIPSIM_MAX_WAVE_COMPONENTS, SHIPSIM_DEFAULT_GUST_COMPONENTS,
                   c->gust_components);
-  if ((rc = between(c->current_speed, 0.0, MAX_CURRENT_SPEED, "m/s", "current_speed", diag)) ||
-      (rc = finite(c->current_direction_deg, "current_direction_deg", diag)) ||
-      (rc = between(c->current_speed_variation, 0.0, MAX_CURRENT_VARIATION, "m/s",
-                    "current_speed_variation", diag)) ||
-      (rc = between(c->current_direction_variation_deg, 0.0, MAX_DIRECTION_VARIATION_DEG, "deg",
-                    "current_direction_variation_deg", diag)))
+  if ((rc = check_between(c->current_speed, 0.0, MAX_CURRENT_SPEED, "m/s", "current_speed",
+                          diag)) ||
+      (rc = check_finite(c->current_direction_deg, "current_direction_deg", diag)) ||
+      (rc = check_between(c->current_speed_variation, 0.0, MAX_CURRENT_VARIATION, "m/s",
+                          "current_speed_variation", diag)) ||
+      (rc = check_between(c->current_direction_variation_deg, 0.0,
+                          MAX_DIRECTION_VARIATION_DEG, "deg",
+                          "current_direction_variation_deg", diag)))
     return rc;
   if (!isfinite(c->current_variation_time) ||
       (c->current_variation_time != 0.0 &&

@@ -30,9 +30,10 @@
 #include "shipsim/environment.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+
+#include "check_common.h"
 
 #define SHIPSIM_SCENARIO_MAX_VESSELS 16
 #define MIN_TICK_HZ 1.0
@@ -40,46 +41,10 @@
 #define MIN_INITIAL_SPEED (-20.0)
 #define MAX_INITIAL_SPEED 30.0
 
-typedef char field_path[96];
-
-/* Refuse with field = base.member (or member alone when base is ""). */
-__attribute__((format(printf, 4, 5)))
-static int refuse(shipsim_diagnostic *diag, const char *base, const char *member,
-                  const char *format, ...)
-{
-  char field[sizeof diag->field];
-  char message[sizeof diag->message];
-  va_list args;
-  va_start(args, format);
-  vsnprintf(message, sizeof message, format, args);
-  va_end(args);
-  if (snprintf(field, sizeof field, "%s%s%s", base, base[0] != '\0' ? "." : "", member) < 0)
-    field[0] = '\0';
-  shipsim_diagnostic_set(diag, field, "%s", message);
-  return SHIPSIM_E_CONFIG;
-}
-
-static bool is_blank(const char *text)
-{
-  return text == NULL || text[0] == '\0';
-}
-
-static int check_finite(double value, const char *base, const char *member,
-                        shipsim_diagnostic *diag)
-{
-  if (isfinite(value))
-    return SHIPSIM_OK;
-  return refuse(diag, base, member, "must be a finite number, got %g", value);
-}
-
-static int check_between(double value, double low, double high, const char *unit,
-                         const char *base, const char *member, shipsim_diagnostic *diag)
-{
-  if (value >= low && value <= high)
-    return SHIPSIM_OK;
-  return refuse(diag, base, member, "must be between %g and %g %s, got %g", low, high, unit,
-                value);
-}
+/* The helpers of check_common.h: a scenario's refusals are configuration errors. */
+#define refuse(...) shipsim__refuse(SHIPSIM_E_CONFIG, __VA_ARGS__)
+#define check_finite(...) shipsim__check_finite(SHIPSIM_E_CONFIG, __VA_ARGS__)
+#define check_between(...) shipsim__check_between(SHIPSIM_E_CONFIG, __VA_ARGS__)
 
 /* ---- vessels and their limits ------------------------------------------------------- */
 
@@ -96,13 +61,9 @@ static void vessel_ids(const shipsim_scenario *scenario, char *buffer, size_t si
 {
   size_t used = 0;
   buffer[0] = '\0';
-  for (unsigned i = 0; i < scenario->vessel_count && used < size; i++) {
-    int written = snprintf(buffer + used, size - used, "%s%s", i > 0 ? ", " : "",
+  for (unsigned i = 0; i < scenario->vessel_count && used < size; i++)
+    used = shipsim__append(buffer, size, used, "%s%s", i > 0 ? ", " : "",
                            scenario->vessels[i].id != NULL ? scenario->vessels[i].id : "?");
-    if (written < 0)
-      break;
-    used += (size_t)written;
-  }
 }
 
 static int check_rudder_order(const shipsim_scenario_vessel *vessel, double rudder_deg,
@@ -136,13 +97,9 @@ static void list_steps(const shipsim_propulsor_config *propulsor, char *buffer, 
 {
   size_t used = 0;
   buffer[0] = '\0';
-  for (unsigned j = 0; j < propulsor->telegraph_count && used < size; j++) {
-    int written = snprintf(buffer + used, size - used, "%s%d", j > 0 ? ", " : "",
+  for (unsigned j = 0; j < propulsor->telegraph_count && used < size; j++)
+    used = shipsim__append(buffer, size, used, "%s%d", j > 0 ? ", " : "",
                            propulsor->telegraph[j].step);
-    if (written < 0)
-      break;
-    used += (size_t)written;
-  }
 }
 
 static int check_step_order(const shipsim_scenario_vessel *vessel, int step, const char *base,
@@ -205,21 +162,17 @@ static int check_depth_under_keels(const shipsim_scenario *scenario,
 static int check_header(const shipsim_scenario *scenario, shipsim_diagnostic *diag)
 {
   int result;
-  if (is_blank(scenario->name))
+  if (shipsim__is_blank(scenario->name))
     return refuse(diag, "", "name", "must not be empty: the scenario's name");
-  if ((result = check_finite(scenario->rates.tick_hz, "rates", "tick_hz", diag)) ||
-      (result = check_between(scenario->rates.tick_hz, MIN_TICK_HZ, MAX_TICK_HZ, "Hz",
+  if ((result = check_between(scenario->rates.tick_hz, MIN_TICK_HZ, MAX_TICK_HZ, "Hz",
                               "rates", "tick_hz", diag)) ||
       (result = check_finite(scenario->rates.status_hz, "rates", "status_hz", diag)))
     return result;
   if (scenario->rates.status_hz <= 0.0 || scenario->rates.status_hz > scenario->rates.tick_hz)
     return refuse(diag, "rates", "status_hz", "must be > 0 Hz and at most tick_hz (%g Hz), "
                   "got %g", scenario->rates.tick_hz, scenario->rates.status_hz);
-  if ((result = check_finite(scenario->origin.latitude_deg, "origin", "latitude_deg", diag)) ||
-      (result = check_between(scenario->origin.latitude_deg, -90.0, 90.0, "deg", "origin",
+  if ((result = check_between(scenario->origin.latitude_deg, -90.0, 90.0, "deg", "origin",
                               "latitude_deg", diag)) ||
-      (result = check_finite(scenario->origin.longitude_deg, "origin", "longitude_deg",
-                             diag)) ||
       (result = check_between(scenario->origin.longitude_deg, -180.0, 180.0, "deg", "origin",
                               "longitude_deg", diag)))
     return result;
@@ -234,7 +187,6 @@ static int check_initial(const shipsim_scenario_vessel *vessel, const char *base
   if ((result = check_finite(initial->north, base, "north", diag)) ||
       (result = check_finite(initial->east, base, "east", diag)) ||
       (result = check_finite(initial->heading_deg, base, "heading_deg", diag)) ||
-      (result = check_finite(initial->speed, base, "speed", diag)) ||
       (result = check_between(initial->speed, MIN_INITIAL_SPEED, MAX_INITIAL_SPEED, "m/s",
                               base, "speed", diag)) ||
       (result = check_rudder_order(vessel, initial->rudder_deg, base, "rudder_deg", diag)))
@@ -251,22 +203,22 @@ static int check_vessels(const shipsim_scenario *scenario, shipsim_diagnostic *d
                   scenario->vessel_count, SHIPSIM_SCENARIO_MAX_VESSELS);
   for (unsigned i = 0; i < scenario->vessel_count; i++) {
     const shipsim_scenario_vessel *vessel = &scenario->vessels[i];
-    field_path base;
+    shipsim__field_path base;
     int result;
     snprintf(base, sizeof base, "vessels[%u]", i);
-    if (is_blank(vessel->id))
+    if (shipsim__is_blank(vessel->id))
       return refuse(diag, base, "id", "must not be empty: the vessel_id on the wire");
     for (unsigned k = 0; k < i; k++)
       if (scenario->vessels[k].id != NULL && strcmp(scenario->vessels[k].id, vessel->id) == 0)
         return refuse(diag, base, "id", "vessel id '%s' is used twice (vessels[%u] and "
                       "vessels[%u]); ids must be unique", vessel->id, k, i);
-    if (is_blank(vessel->vessel))
+    if (shipsim__is_blank(vessel->vessel))
       return refuse(diag, base, "vessel", "must name a vessel file (e.g. testship)");
     snprintf(base, sizeof base, "vessels[%u].initial", i);
     if ((result = check_initial(vessel, base, diag)) != SHIPSIM_OK)
       return result;
   }
-  if (is_blank(scenario->own_vessel))
+  if (shipsim__is_blank(scenario->own_vessel))
     return refuse(diag, "", "own_vessel", "must name the trainee's vessel, one of the ids");
   if (find_vessel(scenario, scenario->own_vessel) == NULL) {
     char ids[256];
@@ -306,7 +258,7 @@ static int check_event(const shipsim_scenario *scenario, unsigned index,
                        shipsim_diagnostic *diag)
 {
   const shipsim_timeline_event *event = &scenario->timeline[index];
-  field_path base;
+  shipsim__field_path base;
   int result;
   snprintf(base, sizeof base, "timeline[%u]", index);
 
@@ -332,13 +284,13 @@ static int check_event(const shipsim_scenario *scenario, unsigned index,
 
   switch (event->action) {
   case SHIPSIM_TIMELINE_NOTICE:
-    if (is_blank(event->text))
+    if (shipsim__is_blank(event->text))
       return refuse(diag, base, "text", "a notice event needs the text to announce");
     return SHIPSIM_OK;
   case SHIPSIM_TIMELINE_HELM:
     return check_helm_event(scenario, event, base, diag);
   case SHIPSIM_TIMELINE_ENVIRONMENT: {
-    field_path inner;
+    shipsim__field_path inner;
     if (event->environment == NULL)
       return refuse(diag, base, "environment", "an environment event needs an "
                     "'environment:' block");

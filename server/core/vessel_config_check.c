@@ -43,11 +43,11 @@
 #include "shipsim/vessel_config.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "check_common.h"
 #include "shipsim/force_model.h"
 #include "vessel_config_check_internal.h"
 
@@ -58,29 +58,8 @@
 #define SYMMETRY_TOLERANCE 1e-9
 #define MAX_AZIMUTH_DEG 360.0
 
-typedef char field_path[96];
-
-/* Refuse with field = base.member (or member alone when base is ""). */
-__attribute__((format(printf, 4, 5)))
-static int refuse(shipsim_diagnostic *diag, const char *base, const char *member,
-                  const char *format, ...)
-{
-  char field[sizeof diag->field];
-  char message[sizeof diag->message];
-  va_list args;
-  va_start(args, format);
-  vsnprintf(message, sizeof message, format, args);
-  va_end(args);
-  if (snprintf(field, sizeof field, "%s%s%s", base, base[0] != '\0' ? "." : "", member) < 0)
-    field[0] = '\0';
-  shipsim_diagnostic_set(diag, field, "%s", message);
-  return SHIPSIM_E_CONFIG;
-}
-
-static bool is_blank(const char *text)
-{
-  return text == NULL || text[0] == '\0';
-}
+/* The helpers of check_common.h: a vessel's refusals are configuration errors. */
+#define refuse(...) shipsim__refuse(SHIPSIM_E_CONFIG, __VA_ARGS__)
 
 static const char *kind_name(shipsim_propulsor_kind kind)
 {
@@ -111,7 +90,7 @@ static int check_counts(const shipsim_vessel_config *config, shipsim_diagnostic 
                   config->propulsor_count);
   for (unsigned i = 0; i < config->propulsor_count; i++) {
     const shipsim_propulsor_config *propulsor = &config->propulsors[i];
-    field_path base;
+    shipsim__field_path base;
     snprintf(base, sizeof base, "propulsors[%u]", i);
     if (propulsor->telegraph_count > SHIPSIM_MAX_TELEGRAPH_STEPS)
       return refuse(diag, base, "telegraph", "%u telegraph steps, at most %d are supported "
@@ -275,14 +254,14 @@ static int check_all_finite(const shipsim_vessel_config *config, shipsim_diagnos
     result = check_finite(config->heave_roll_pitch, heave_roll_pitch_numbers,
                           COUNT_OF(heave_roll_pitch_numbers), "heave_roll_pitch", diag);
   for (unsigned i = 0; result == SHIPSIM_OK && i < config->rudder_count; i++) {
-    field_path base;
+    shipsim__field_path base;
     snprintf(base, sizeof base, "rudders[%u]", i);
     result = check_finite(&config->rudders[i], rudder_numbers, COUNT_OF(rudder_numbers), base,
                           diag);
   }
   for (unsigned i = 0; result == SHIPSIM_OK && i < config->propulsor_count; i++) {
     const shipsim_propulsor_config *propulsor = &config->propulsors[i];
-    field_path base;
+    shipsim__field_path base;
     snprintf(base, sizeof base, "propulsors[%u]", i);
     result = check_finite(propulsor, propulsor_numbers, COUNT_OF(propulsor_numbers), base,
                           diag);
@@ -302,12 +281,8 @@ static void model_names(char *buffer, size_t size)
   const char *const *names = shipsim_force_model_names();
   size_t used = 0;
   buffer[0] = '\0';
-  for (unsigned i = 0; names != NULL && names[i] != NULL && used < size; i++) {
-    int written = snprintf(buffer + used, size - used, "%s%s", i > 0 ? ", " : "", names[i]);
-    if (written < 0)
-      break;
-    used += (size_t)written;
-  }
+  for (unsigned i = 0; names != NULL && names[i] != NULL && used < size; i++)
+    used = shipsim__append(buffer, size, used, "%s%s", i > 0 ? ", " : "", names[i]);
   if (buffer[0] == '\0')
     snprintf(buffer, size, "(none registered)");
 }
@@ -315,9 +290,9 @@ static void model_names(char *buffer, size_t size)
 static int check_model(const shipsim_vessel_config *config, shipsim_diagnostic *diag)
 {
   char known[160];
-  if (is_blank(config->name))
+  if (shipsim__is_blank(config->name))
     return refuse(diag, "", "name", "must not be empty: the vessel's name");
-  if (is_blank(config->model)) {
+  if (shipsim__is_blank(config->model)) {
     model_names(known, sizeof known);
     return refuse(diag, "", "model", "must name the force model; known models: %s", known);
   }
@@ -476,7 +451,7 @@ static int check_model_owns_interaction(const shipsim_vessel_config *config,
     const shipsim_propulsor_config *p = &config->propulsors[i];
     if (p->kind != SHIPSIM_PROPULSOR_SHAFT)
       continue;
-    field_path base;
+    shipsim__field_path base;
     snprintf(base, sizeof base, "propulsors[%u]", i);
     if (p->thrust_deduction != 0.0)
       return refuse(diag, base, "thrust_deduction", "must be left out for model '%s': its "
@@ -592,11 +567,11 @@ static int check_rudder(const shipsim_vessel_config *config, unsigned index,
 {
   const shipsim_rudder_config *rudder = &config->rudders[index];
   const shipsim_particulars *p = &config->particulars;
-  field_path base;
+  shipsim__field_path base;
   int result;
   snprintf(base, sizeof base, "rudders[%u]", index);
 
-  if (is_blank(rudder->name))
+  if (shipsim__is_blank(rudder->name))
     return refuse(diag, base, "name", "must not be empty");
   if ((result = check_positive(rudder->area, base, "area", "m^2", diag)) != SHIPSIM_OK)
     return result;
@@ -663,9 +638,9 @@ static int check_telegraph(const shipsim_propulsor_config *propulsor, unsigned i
 {
   for (unsigned j = 0; j < propulsor->telegraph_count; j++) {
     const shipsim_telegraph_step_config *step = &propulsor->telegraph[j];
-    field_path base;
+    shipsim__field_path base;
     snprintf(base, sizeof base, "propulsors[%u].telegraph[%u]", index, j);
-    if (is_blank(step->name))
+    if (shipsim__is_blank(step->name))
       return refuse(diag, base, "name", "must not be empty (e.g. \"half ahead\")");
     for (unsigned k = 0; k < j; k++)
       if (propulsor->telegraph[k].step == step->step)
@@ -691,11 +666,11 @@ static int check_propulsor(const shipsim_vessel_config *config, unsigned index,
 {
   const shipsim_propulsor_config *propulsor = &config->propulsors[index];
   const shipsim_particulars *p = &config->particulars;
-  field_path base;
+  shipsim__field_path base;
   int result;
   snprintf(base, sizeof base, "propulsors[%u]", index);
 
-  if (is_blank(propulsor->name))
+  if (shipsim__is_blank(propulsor->name))
     return refuse(diag, base, "name", "must not be empty");
   if (kind_name(propulsor->kind) == NULL)
     return refuse(diag, base, "kind", "unknown kind %d; expected shaft, tunnel, azimuth or "

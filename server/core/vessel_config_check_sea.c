@@ -16,29 +16,17 @@
  *               0.5 to 1.5 m/m (a table in other units or axes is far out)
  */
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 
+#include "check_common.h"
 #include "shipsim/rigid_body.h"
 #include "shipsim/wind.h"
 #include "vessel_config_check_internal.h"
 
 #define PI 3.14159265358979323846
 
-__attribute__((format(printf, 4, 5)))
-static int refuse(shipsim_diagnostic *diag, const char *block, const char *member,
-                  const char *format, ...)
-{
-  char field[sizeof diag->field];
-  char message[sizeof diag->message];
-  va_list args;
-  va_start(args, format);
-  vsnprintf(message, sizeof message, format, args);
-  va_end(args);
-  snprintf(field, sizeof field, "%s.%s", block, member);
-  shipsim_diagnostic_set(diag, field, "%s", message);
-  return SHIPSIM_E_CONFIG;
-}
+/* The helpers of check_common.h: a vessel's refusals are configuration errors. */
+#define refuse(...) shipsim__refuse(SHIPSIM_E_CONFIG, __VA_ARGS__)
+#define check_finite(...) shipsim__check_finite(SHIPSIM_E_CONFIG, __VA_ARGS__)
 
 static int check_wind(const shipsim_vessel_config *c, shipsim_diagnostic *diag)
 {
@@ -50,9 +38,10 @@ static int check_wind(const shipsim_vessel_config *c, shipsim_diagnostic *diag)
                              w->lateral_centroid[1], w->length_overall};
   static const char *const names[5] = {"frontal_area", "lateral_area", "lateral_centroid[0]",
                                        "lateral_centroid[1]", "length_overall"};
+  int result;
   for (int i = 0; i < 5; i++)
-    if (!isfinite(numbers[i]))
-      return refuse(diag, "wind", names[i], "must be a finite number, got %g", numbers[i]);
+    if ((result = check_finite(numbers[i], "wind", names[i], diag)) != SHIPSIM_OK)
+      return result;
   if (w->length_overall < 0.9 * length || w->length_overall > 1.5 * length)
     return refuse(diag, "wind", "length_overall", "must be from 0.9 to 1.5 times the length "
                   "%g m, got %g m", length, w->length_overall);
@@ -79,12 +68,10 @@ static int check_roll(const shipsim_vessel_config *c, shipsim_diagnostic *diag)
   if (!isfinite(r->cubic_damping) || r->cubic_damping < 0.0)
     return refuse(diag, "roll", "cubic_damping", "must be a finite number >= 0, got %g",
                   r->cubic_damping);
-  if (!isfinite(r->restoring_cubic))
-    return refuse(diag, "roll", "restoring_cubic", "must be a finite number, got %g",
-                  r->restoring_cubic);
-  if (!isfinite(r->restoring_quintic))
-    return refuse(diag, "roll", "restoring_quintic", "must be a finite number, got %g",
-                  r->restoring_quintic);
+  int result;
+  if ((result = check_finite(r->restoring_cubic, "roll", "restoring_cubic", diag)) ||
+      (result = check_finite(r->restoring_quintic, "roll", "restoring_quintic", diag)))
+    return result;
   const double delta_gm = c->particulars.mass * SHIPSIM_GRAVITY * c->particulars.gm_transverse;
   for (int deg = 1; deg <= 15; deg++) {
     const double phi = deg * PI / 180.0, phi2 = phi * phi;

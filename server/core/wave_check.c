@@ -21,9 +21,8 @@
  * model the simulator does not have, so they are refused rather than served wrongly.
  */
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 
+#include "check_common.h"
 #include "shipsim/rigid_body.h"
 #include "shipsim/waves.h"
 
@@ -31,17 +30,9 @@
 #define MCCOWAN 0.78
 #define RAYLEIGH_3H_MAX 1.86
 
-__attribute__((format(printf, 3, 4)))
-static int refuse(shipsim_diagnostic *diag, const char *field, const char *format, ...)
-{
-  char message[sizeof diag->message];
-  va_list args;
-  va_start(args, format);
-  vsnprintf(message, sizeof message, format, args);
-  va_end(args);
-  shipsim_diagnostic_set(diag, field, "%s", message);
-  return SHIPSIM_E_RANGE;
-}
+/* The helper of check_common.h: a sea system's refusals are range errors, and its field
+ * names stand alone (no base). */
+#define refuse(diag, ...) shipsim__refuse(SHIPSIM_E_RANGE, diag, "", __VA_ARGS__)
 
 static double steepness_limit(double tp)
 {
