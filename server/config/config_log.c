@@ -214,6 +214,18 @@ static void list_words(const cyaml_schema_value_t *enumeration, char *buffer, si
   }
 }
 
+/* What a single value of each scalar type is called: one of them, and several. */
+static const struct scalar_words {
+  cyaml_type_e type;
+  const char *one, *several;
+} scalar_words[] = {
+  { CYAML_INT, "a whole number", "whole numbers" },
+  { CYAML_UINT, "a whole number >= 0", "whole numbers >= 0" },
+  { CYAML_FLOAT, "a number", "numbers" },
+  { CYAML_BOOL, "true or false", "true or false values" },
+  { CYAML_STRING, "a string", "strings" },
+};
+
 /* "a number", "a list of 3 numbers", "one of shaft, tunnel, azimuth, pod"... */
 static void describe(const cyaml_schema_value_t *schema, bool plural, char *buffer,
                      size_t size)
@@ -223,22 +235,13 @@ static void describe(const cyaml_schema_value_t *schema, bool plural, char *buff
     snprintf(buffer, size, "%s", plural ? "values" : "a value");
     return;
   }
+  for (size_t i = 0; i < sizeof scalar_words / sizeof scalar_words[0]; i++) {
+    if (scalar_words[i].type == schema->type) {
+      snprintf(buffer, size, "%s", plural ? scalar_words[i].several : scalar_words[i].one);
+      return;
+    }
+  }
   switch (schema->type) {
-  case CYAML_INT:
-    snprintf(buffer, size, "%s", plural ? "whole numbers" : "a whole number");
-    break;
-  case CYAML_UINT:
-    snprintf(buffer, size, "%s", plural ? "whole numbers >= 0" : "a whole number >= 0");
-    break;
-  case CYAML_FLOAT:
-    snprintf(buffer, size, "%s", plural ? "numbers" : "a number");
-    break;
-  case CYAML_BOOL:
-    snprintf(buffer, size, "%s", plural ? "true or false values" : "true or false");
-    break;
-  case CYAML_STRING:
-    snprintf(buffer, size, "%s", plural ? "strings" : "a string");
-    break;
   case CYAML_ENUM:
     list_words(schema, inner, sizeof inner);
     snprintf(buffer, size, "one of %s", inner);
