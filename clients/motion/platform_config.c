@@ -257,19 +257,10 @@ static void build_washout(const raw_cueing *raw, shipsim_washout_params *w)
   w->tilt_limit = or_default(raw->tilt_limit_deg, 10.0) * DEG;
 }
 
-static int copy_text(const char *text, char **copy)
-{
-  *copy = NULL;
-  if (text == NULL)
-    return SHIPSIM_OK;
-  *copy = strdup(text);
-  return *copy != NULL ? SHIPSIM_OK : SHIPSIM_E_NOMEM;
-}
-
 static int build_platform(const raw_platform *raw, shipsim_platform_config *c)
 {
-  if (copy_text(raw->name, &c->name) != SHIPSIM_OK ||
-      copy_text(raw->description, &c->description) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(raw->name, &c->name) != SHIPSIM_OK ||
+      shipsim_config_copy_text(raw->description, &c->description) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
   shipsim_stewart_geometry *g = &c->geometry;
   memcpy(g->base, raw->geometry.base_joints, sizeof g->base);

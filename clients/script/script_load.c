@@ -382,22 +382,10 @@ static int refuse_step(loader *l, unsigned i, const char *rest, const char *form
   return SHIPSIM_E_CONFIG;
 }
 
-static char *copy_text(const char *text)
-{
-  if (text == NULL)
-    return NULL;
-  size_t size = strlen(text) + 1;
-  char *copy = malloc(size);
-  if (copy != NULL)
-    memcpy(copy, text, size);
-  return copy;
-}
-
 /* Copy text (which may be NULL) into *out; false when out of memory. */
 static bool copy_into(const char *text, char **out)
 {
-  *out = copy_text(text);
-  return text == NULL || *out != NULL;
+  return shipsim_config_copy_text(text, out) == SHIPSIM_OK;
 }
 
 static int64_t seconds_ns(double s)
@@ -1018,7 +1006,7 @@ int script_load(const char *path, script **out, shipsim_diagnostic *diag)
     return result;
 
   s = calloc(1, sizeof *s);
-  if (s == NULL || (s->path = copy_text(path)) == NULL) {
+  if (s == NULL || !copy_into(path, &s->path)) {
     result = SHIPSIM_E_NOMEM;
   } else {
     loader l = {.yaml = yaml, .diag = diag};

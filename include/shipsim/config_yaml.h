@@ -88,6 +88,13 @@ void shipsim_config_yaml_place(const shipsim_config_yaml *yaml, shipsim_diagnost
 int shipsim_config_refuse(shipsim_diagnostic *diag, const char *field, const char *format,
                           ...) __attribute__((format(printf, 3, 4)));
 
+/*
+ * *copy = a malloc'd copy of text, for a loader's own object (the loaded one, with its
+ * strings, goes with shipsim_config_yaml_free); NULL stays NULL. Returns SHIPSIM_OK or
+ * SHIPSIM_E_NOMEM.
+ */
+int shipsim_config_copy_text(const char *text, char **copy);
+
 /* ---- what is written, for the parts of a file a schema cannot describe -------------- */
 
 typedef enum shipsim_config_yaml_kind {

@@ -270,19 +270,6 @@ static const cyaml_schema_value_t scenario_schema = {
 
 /* ---- raw -> public, with the defaults ------------------------------------------------ */
 
-static int copy_text(const char *text, char **copy)
-{
-  *copy = NULL;
-  if (text == NULL)
-    return SHIPSIM_OK;
-  size_t size = strlen(text) + 1;
-  *copy = malloc(size);
-  if (*copy == NULL)
-    return SHIPSIM_E_NOMEM;
-  memcpy(*copy, text, size);
-  return SHIPSIM_OK;
-}
-
 static double or_default(const double *given, double fallback)
 {
   return given != NULL ? *given : fallback;
@@ -327,8 +314,8 @@ static int build_event(const shipsim_config_yaml *yaml, const raw_event *raw, un
   event->rudder_deg = or_default(raw->rudder_deg, 0.0);
   event->set_telegraph = raw->telegraph_step != NULL;
   event->telegraph_step = raw->telegraph_step != NULL ? *raw->telegraph_step : 0;
-  if (copy_text(raw->value.text, &event->text) != SHIPSIM_OK ||
-      copy_text(raw->value.vessel, &event->vessel) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(raw->value.text, &event->text) != SHIPSIM_OK ||
+      shipsim_config_copy_text(raw->value.vessel, &event->vessel) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
 
   int result = check_implied_flag(raw->set_rudder, event->set_rudder, index, "set_rudder",
@@ -378,9 +365,9 @@ static int build_scenario(const shipsim_config_yaml *yaml, const raw_scenario *r
                           shipsim_diagnostic *diag)
 {
   const shipsim_scenario *given = &raw->value;
-  if (copy_text(given->name, &scenario->name) != SHIPSIM_OK ||
-      copy_text(given->description, &scenario->description) != SHIPSIM_OK ||
-      copy_text(path, &scenario->path) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(given->name, &scenario->name) != SHIPSIM_OK ||
+      shipsim_config_copy_text(given->description, &scenario->description) != SHIPSIM_OK ||
+      shipsim_config_copy_text(path, &scenario->path) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
   scenario->seed = raw->seed != NULL ? *raw->seed : DEFAULT_SEED;
   scenario->origin = given->origin;
@@ -397,15 +384,15 @@ static int build_scenario(const shipsim_config_yaml *yaml, const raw_scenario *r
       shipsim_scenario_vessel *vessel = &scenario->vessels[i];
       scenario->vessel_count = i + 1;
       vessel->initial = given->vessels[i].initial;
-      if (copy_text(given->vessels[i].id, &vessel->id) != SHIPSIM_OK ||
-          copy_text(given->vessels[i].vessel, &vessel->vessel) != SHIPSIM_OK)
+      if (shipsim_config_copy_text(given->vessels[i].id, &vessel->id) != SHIPSIM_OK ||
+          shipsim_config_copy_text(given->vessels[i].vessel, &vessel->vessel) != SHIPSIM_OK)
         return SHIPSIM_E_NOMEM;
     }
   }
   const char *own = given->own_vessel != NULL ? given->own_vessel
                     : scenario->vessel_count > 0 ? scenario->vessels[0].id
                                                  : NULL;
-  if (copy_text(own, &scenario->own_vessel) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(own, &scenario->own_vessel) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
 
   if (raw->timeline_count > 0) {

@@ -418,20 +418,6 @@ static double or_default(const double *given, double fallback)
   return given != NULL ? *given : fallback;
 }
 
-/* *copy = a malloc'd copy of text (NULL stays NULL). */
-static int copy_text(const char *text, char **copy)
-{
-  *copy = NULL;
-  if (text == NULL)
-    return SHIPSIM_OK;
-  size_t size = strlen(text) + 1;
-  *copy = malloc(size);
-  if (*copy == NULL)
-    return SHIPSIM_E_NOMEM;
-  memcpy(*copy, text, size);
-  return SHIPSIM_OK;
-}
-
 static int build_rudder(const raw_rudder *raw, shipsim_rudder_config *rudder)
 {
   *rudder = raw->value;
@@ -439,7 +425,7 @@ static int build_rudder(const raw_rudder *raw, shipsim_rudder_config *rudder)
   rudder->max_angle_deg = or_default(raw->max_angle_deg, DEFAULT_MAX_ANGLE_DEG);
   rudder->max_rate_deg_s = or_default(raw->max_rate_deg_s, DEFAULT_MAX_RATE_DEG_S);
   rudder->propulsor = raw->propulsor != NULL ? *raw->propulsor : DEFAULT_RUDDER_PROPULSOR;
-  return copy_text(raw->value.name, &rudder->name);
+  return shipsim_config_copy_text(raw->value.name, &rudder->name);
 }
 
 static int build_propulsor(const raw_propulsor *raw, unsigned index,
@@ -460,7 +446,7 @@ static int build_propulsor(const raw_propulsor *raw, unsigned index,
       or_default(raw->max_azimuth_deg, turns ? DEFAULT_AZIMUTH_LIMIT_DEG : 0.0);
   propulsor->max_azimuth_rate_deg_s =
       or_default(raw->max_azimuth_rate_deg_s, turns ? DEFAULT_AZIMUTH_RATE_DEG_S : 0.0);
-  if (copy_text(raw->value.name, &propulsor->name) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(raw->value.name, &propulsor->name) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
   if (raw->telegraph_count == 0)
     return SHIPSIM_OK;
@@ -475,7 +461,7 @@ static int build_propulsor(const raw_propulsor *raw, unsigned index,
     *step = given->value;
     step->name = NULL;
     step->pitch_ratio = or_default(given->pitch_ratio, 0.0);
-    if (copy_text(given->value.name, &step->name) != SHIPSIM_OK)
+    if (shipsim_config_copy_text(given->value.name, &step->name) != SHIPSIM_OK)
       return SHIPSIM_E_NOMEM;
     if (raw->value.controllable_pitch && given->pitch_ratio == NULL) {
       char field[sizeof diag->field];
@@ -558,9 +544,9 @@ static int build_vessel(const char *path, const raw_vessel *raw, shipsim_vessel_
                         shipsim_diagnostic *diag)
 {
   int result;
-  if (copy_text(raw->value.name, &vessel->name) != SHIPSIM_OK ||
-      copy_text(raw->value.description, &vessel->description) != SHIPSIM_OK ||
-      copy_text(raw->value.model, &vessel->model) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(raw->value.name, &vessel->name) != SHIPSIM_OK ||
+      shipsim_config_copy_text(raw->value.description, &vessel->description) != SHIPSIM_OK ||
+      shipsim_config_copy_text(raw->value.model, &vessel->model) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
 
   vessel->particulars = raw->particulars.value;
@@ -597,7 +583,7 @@ static int build_vessel(const char *path, const raw_vessel *raw, shipsim_vessel_
     vessel->seakeeping->drift_forces = given->drift_forces != NULL ? *given->drift_forces : true;
     vessel->seakeeping->motion_rao = NULL;
     vessel->seakeeping->motion_table = NULL;
-    if (copy_text(given->motion_rao, &vessel->seakeeping->motion_rao) != SHIPSIM_OK)
+    if (shipsim_config_copy_text(given->motion_rao, &vessel->seakeeping->motion_rao) != SHIPSIM_OK)
       return SHIPSIM_E_NOMEM;
     if (given->motion_rao != NULL &&
         (result = load_motion_rao(path, vessel->seakeeping, diag)) != SHIPSIM_OK)

@@ -99,6 +99,19 @@ int shipsim_config_refuse(shipsim_diagnostic *diag, const char *field, const cha
   return SHIPSIM_E_CONFIG;
 }
 
+int shipsim_config_copy_text(const char *text, char **copy)
+{
+  *copy = NULL;
+  if (text == NULL)
+    return SHIPSIM_OK;
+  size_t size = strlen(text) + 1;
+  *copy = malloc(size);
+  if (*copy == NULL)
+    return SHIPSIM_E_NOMEM;
+  memcpy(*copy, text, size);
+  return SHIPSIM_OK;
+}
+
 /* ---- nodes as written ---------------------------------------------------------------- */
 
 static shipsim_config_yaml_node describe_node(const yaml_node_t *node)
