@@ -1,8 +1,9 @@
 /*
  * platform_config.c — a platform file (config/platforms/NAME.yaml) ->
- * shipsim_platform_config, with the helpers of the config library (server/config:
- * libcyaml schema, libyaml line numbers, strict scalars), so a mistake is reported as
- * FILE:LINE: field 'legs.max_length': ... like every other config file of the project.
+ * shipsim_platform_config, through the config library's YAML pipeline
+ * (shipsim/config_yaml.h: libcyaml schema, libyaml line numbers, strict scalars), so a
+ * mistake is reported as FILE:LINE: field 'legs.max_length': ... like every other config
+ * file of the project.
  *
  * Required: name, geometry.base_joints, geometry.platform_joints (6 x [x y z] m each),
  * legs.min_length, legs.max_length, legs.max_velocity, legs.max_acceleration.
@@ -64,14 +65,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
-#include "config_internal.h"
 #include "motion_math.h"
-
-#ifndef SHIPSIM_SOURCE_CONFIG_DIR
-#define SHIPSIM_SOURCE_CONFIG_DIR "config"
-#endif
+#include "shipsim/config_yaml.h"
 
 #define DEG SHIPSIM_MOTION_DEG
 
@@ -261,19 +257,10 @@ static void build_washout(const raw_cueing *raw, shipsim_washout_params *w)
   w->tilt_limit = or_default(raw->tilt_limit_deg, 10.0) * DEG;
 }
 
-static int copy_text(const char *text, char **copy)
-{
-  *copy = NULL;
-  if (text == NULL)
-    return SHIPSIM_OK;
-  *copy = strdup(text);
-  return *copy != NULL ? SHIPSIM_OK : SHIPSIM_E_NOMEM;
-}
-
 static int build_platform(const raw_platform *raw, shipsim_platform_config *c)
 {
-  if (copy_text(raw->name, &c->name) != SHIPSIM_OK ||
-      copy_text(raw->description, &c->description) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(raw->name, &c->name) != SHIPSIM_OK ||
+      shipsim_config_copy_text(raw->description, &c->description) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
   shipsim_stewart_geometry *g = &c->geometry;
   memcpy(g->base, raw->geometry.base_joints, sizeof g->base);
@@ -327,8 +314,7 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
                                  shipsim_diagnostic *diag)
 {
   shipsim_diagnostic scratch;
-  shipsim__config_file file;
-  raw_platform *raw = NULL;
+  shipsim_config_yaml *yaml = NULL;
   shipsim_platform_config *config = NULL;
   int result;
 
@@ -339,18 +325,13 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
     shipsim_diagnostic_set(diag, NULL, "no platform file given");
     return SHIPSIM_E_INVALID;
   }
-  result = shipsim__config_file_read(path, &file, diag);
+  result = shipsim_config_yaml_load(path, &platform_schema, NULL, &yaml, diag);
   if (result != SHIPSIM_OK)
     return result;
-  result = shipsim__config_document_parse(&file, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
-  result = shipsim__config_cyaml_load(&file, &platform_schema, (void **)&raw, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
 
   config = calloc(1, sizeof *config);
-  result = config != NULL ? build_platform(raw, config) : SHIPSIM_E_NOMEM;
+  result = config != NULL ? build_platform(shipsim_config_yaml_data(yaml), config)
+                          : SHIPSIM_E_NOMEM;
   if (result == SHIPSIM_OK)
     result = shipsim_platform_config_check(config, diag);
   if (result == SHIPSIM_E_NOMEM) {
@@ -359,7 +340,7 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
     goto free_config;
   }
   if (result != SHIPSIM_OK) {
-    shipsim__config_diagnostic_place(&file, diag);
+    shipsim_config_yaml_place(yaml, diag);
     goto free_config;
   }
   shipsim_diagnostic_clear(diag);
@@ -368,47 +349,11 @@ int shipsim_platform_config_load(const char *path, shipsim_platform_config **out
 
 free_config:
   shipsim_platform_config_free(&config);
-  shipsim__config_cyaml_free(&platform_schema, raw);
-release_file:
-  shipsim__config_file_release(&file);
+  shipsim_config_yaml_free(&yaml);
   return result;
-}
-
-static bool is_regular_file(const char *path)
-{
-  struct stat info;
-  return stat(path, &info) == 0 && S_ISREG(info.st_mode);
 }
 
 int shipsim_platform_config_find(const char *name, char *buffer, size_t size)
 {
-  if (name == NULL || name[0] == '\0' || buffer == NULL || size == 0)
-    return SHIPSIM_E_INVALID;
-  if (is_regular_file(name)) {
-    int n = snprintf(buffer, size, "%s", name);
-    return n >= 0 && (size_t)n < size ? SHIPSIM_OK : SHIPSIM_E_RANGE;
-  }
-  size_t length = strlen(name);
-  const char *suffix = length > 5 && strcmp(name + length - 5, ".yaml") == 0 ? "" : ".yaml";
-  char config_platforms[4096] = "";
-  const char *config_dir = getenv("SHIPSIM_CONFIG_DIR");
-  if (config_dir != NULL && config_dir[0] != '\0')
-    snprintf(config_platforms, sizeof config_platforms, "%s/platforms", config_dir);
-  const char *directories[] = {
-      getenv("SHIPSIM_PLATFORM_DIR"),
-      config_platforms,
-      "./config/platforms",
-      SHIPSIM_SOURCE_CONFIG_DIR "/platforms",
-  };
-  for (size_t i = 0; i < sizeof directories / sizeof directories[0]; i++) {
-    char candidate[4096];
-    if (directories[i] == NULL || directories[i][0] == '\0')
-      continue;
-    int n = snprintf(candidate, sizeof candidate, "%s/%s%s", directories[i], name, suffix);
-    if (n < 0 || (size_t)n >= sizeof candidate || !is_regular_file(candidate))
-      continue;
-    n = snprintf(buffer, size, "%s", candidate);
-    return n >= 0 && (size_t)n < size ? SHIPSIM_OK : SHIPSIM_E_RANGE;
-  }
-  return SHIPSIM_E_NOT_FOUND;
+  return shipsim_config_find_file(name, "platforms", "SHIPSIM_PLATFORM_DIR", buffer, size);
 }

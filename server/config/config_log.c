@@ -214,6 +214,18 @@ static void list_words(const cyaml_schema_value_t *enumeration, char *buffer, si
   }
 }
 
+/* What a single value of each scalar type is called: one of them, and several. */
+static const struct scalar_words {
+  cyaml_type_e type;
+  const char *one, *several;
+} scalar_words[] = {
+  { CYAML_INT, "a whole number", "whole numbers" },
+  { CYAML_UINT, "a whole number >= 0", "whole numbers >= 0" },
+  { CYAML_FLOAT, "a number", "numbers" },
+  { CYAML_BOOL, "true or false", "true or false values" },
+  { CYAML_STRING, "a string", "strings" },
+};
+
 /* "a number", "a list of 3 numbers", "one of shaft, tunnel, azimuth, pod"... */
 static void describe(const cyaml_schema_value_t *schema, bool plural, char *buffer,
                      size_t size)
@@ -223,22 +235,13 @@ static void describe(const cyaml_schema_value_t *schema, bool plural, char *buff
     snprintf(buffer, size, "%s", plural ? "values" : "a value");
     return;
   }
+  for (size_t i = 0; i < sizeof scalar_words / sizeof scalar_words[0]; i++) {
+    if (scalar_words[i].type == schema->type) {
+      snprintf(buffer, size, "%s", plural ? scalar_words[i].several : scalar_words[i].one);
+      return;
+    }
+  }
   switch (schema->type) {
-  case CYAML_INT:
-    snprintf(buffer, size, "%s", plural ? "whole numbers" : "a whole number");
-    break;
-  case CYAML_UINT:
-    snprintf(buffer, size, "%s", plural ? "whole numbers >= 0" : "a whole number >= 0");
-    break;
-  case CYAML_FLOAT:
-    snprintf(buffer, size, "%s", plural ? "numbers" : "a number");
-    break;
-  case CYAML_BOOL:
-    snprintf(buffer, size, "%s", plural ? "true or false values" : "true or false");
-    break;
-  case CYAML_STRING:
-    snprintf(buffer, size, "%s", plural ? "strings" : "a string");
-    break;
   case CYAML_ENUM:
     list_words(schema, inner, sizeof inner);
     snprintf(buffer, size, "one of %s", inner);
@@ -385,7 +388,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
     frames_path(refusal, mapping_depth, path, sizeof path);
     join_field(field, sizeof field, path, key);
     if (unknown_key) {
-      diag->line = shipsim__config_locate(file, field, SHIPSIM__LOCATE_KEY);
+      diag->line = shipsim__config_locate(file, field, SHIPSIM_CONFIG_YAML_KEY);
       if (mapping != NULL && mapping->type == CYAML_MAPPING) {
         const char *suggestion = closest_key(mapping, key);
         char keys[300];
@@ -399,7 +402,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
         shipsim_diagnostic_set(diag, field, "unknown key");
       }
     } else if (missing_key) {
-      diag->line = shipsim__config_locate(file, path, SHIPSIM__LOCATE_KEY);
+      diag->line = shipsim__config_locate(file, path, SHIPSIM_CONFIG_YAML_KEY);
       const cyaml_schema_field_t *entry = NULL;
       if (mapping != NULL && mapping->type == CYAML_MAPPING)
         for (entry = mapping->mapping.fields; entry->key != NULL; entry++)
@@ -409,7 +412,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
                sizeof expected);
       shipsim_diagnostic_set(diag, field, "required key is missing (expected %s)", expected);
     } else {
-      diag->line = shipsim__config_locate(file, field, SHIPSIM__LOCATE_KEY);
+      diag->line = shipsim__config_locate(file, field, SHIPSIM_CONFIG_YAML_KEY);
       shipsim_diagnostic_set(diag, field, "key written twice in the same mapping");
     }
     return;
@@ -419,7 +422,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
   const cyaml_schema_value_t *schema = schema_at(top, refusal, value_depth);
   describe(schema, false, expected, sizeof expected);
   if (about_a_count) {
-    diag->line = shipsim__config_locate(file, path, SHIPSIM__LOCATE_VALUE);
+    diag->line = shipsim__config_locate(file, path, SHIPSIM_CONFIG_YAML_VALUE);
     long entries = shipsim__config_entries(file, path);
     if (entries >= 0)
       shipsim_diagnostic_set(diag, path, "expected %s, got %ld", expected, entries);
@@ -430,7 +433,7 @@ static void diagnose(const cyaml_refusal *refusal, const cyaml_schema_value_t *t
 
   diag->line = innermost != NULL && innermost->line > 0
                    ? innermost->line
-                   : shipsim__config_locate(file, path, SHIPSIM__LOCATE_VALUE);
+                   : shipsim__config_locate(file, path, SHIPSIM_CONFIG_YAML_VALUE);
   if (strncmp(message, "Invalid ", 8) == 0 && (rest = strstr(message, " value: ")) != NULL) {
     shipsim_diagnostic_set(diag, path, "expected %s%s got '%s'", expected,
                            strchr(expected, ',') != NULL ? ";" : ",", rest + 8);

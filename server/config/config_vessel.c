@@ -418,20 +418,6 @@ static double or_default(const double *given, double fallback)
   return given != NULL ? *given : fallback;
 }
 
-/* *copy = a malloc'd copy of text (NULL stays NULL). */
-static int copy_text(const char *text, char **copy)
-{
-  *copy = NULL;
-  if (text == NULL)
-    return SHIPSIM_OK;
-  size_t size = strlen(text) + 1;
-  *copy = malloc(size);
-  if (*copy == NULL)
-    return SHIPSIM_E_NOMEM;
-  memcpy(*copy, text, size);
-  return SHIPSIM_OK;
-}
-
 static int build_rudder(const raw_rudder *raw, shipsim_rudder_config *rudder)
 {
   *rudder = raw->value;
@@ -439,7 +425,7 @@ static int build_rudder(const raw_rudder *raw, shipsim_rudder_config *rudder)
   rudder->max_angle_deg = or_default(raw->max_angle_deg, DEFAULT_MAX_ANGLE_DEG);
   rudder->max_rate_deg_s = or_default(raw->max_rate_deg_s, DEFAULT_MAX_RATE_DEG_S);
   rudder->propulsor = raw->propulsor != NULL ? *raw->propulsor : DEFAULT_RUDDER_PROPULSOR;
-  return copy_text(raw->value.name, &rudder->name);
+  return shipsim_config_copy_text(raw->value.name, &rudder->name);
 }
 
 static int build_propulsor(const raw_propulsor *raw, unsigned index,
@@ -460,7 +446,7 @@ static int build_propulsor(const raw_propulsor *raw, unsigned index,
       or_default(raw->max_azimuth_deg, turns ? DEFAULT_AZIMUTH_LIMIT_DEG : 0.0);
   propulsor->max_azimuth_rate_deg_s =
       or_default(raw->max_azimuth_rate_deg_s, turns ? DEFAULT_AZIMUTH_RATE_DEG_S : 0.0);
-  if (copy_text(raw->value.name, &propulsor->name) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(raw->value.name, &propulsor->name) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
   if (raw->telegraph_count == 0)
     return SHIPSIM_OK;
@@ -475,14 +461,14 @@ static int build_propulsor(const raw_propulsor *raw, unsigned index,
     *step = given->value;
     step->name = NULL;
     step->pitch_ratio = or_default(given->pitch_ratio, 0.0);
-    if (copy_text(given->value.name, &step->name) != SHIPSIM_OK)
+    if (shipsim_config_copy_text(given->value.name, &step->name) != SHIPSIM_OK)
       return SHIPSIM_E_NOMEM;
     if (raw->value.controllable_pitch && given->pitch_ratio == NULL) {
       char field[sizeof diag->field];
       snprintf(field, sizeof field, "propulsors[%u].telegraph[%u].pitch_ratio", index, j);
-      return shipsim__config_refuse(diag, field,
-                                    "required for a controllable-pitch propeller "
-                                    "(controllable_pitch: true): the P/D of this step");
+      return shipsim_config_refuse(diag, field,
+                                   "required for a controllable-pitch propeller "
+                                   "(controllable_pitch: true): the P/D of this step");
     }
   }
   return SHIPSIM_OK;
@@ -498,10 +484,10 @@ static int load_motion_rao(const char *vessel_path, shipsim_seakeeping_config *s
     snprintf(path, sizeof path, "%s", name);
   } else {
     if (shipsim__config_dirname(vessel_path, directory, sizeof directory) != SHIPSIM_OK)
-      return shipsim__config_refuse(diag, "seakeeping.motion_rao", "the vessel's path is too long");
+      return shipsim_config_refuse(diag, "seakeeping.motion_rao", "the vessel's path is too long");
     int needed = snprintf(path, sizeof path, "%s/%s", directory, name);
     if (needed < 0 || (size_t)needed >= sizeof path)
-      return shipsim__config_refuse(diag, "seakeeping.motion_rao", "the path is too long");
+      return shipsim_config_refuse(diag, "seakeeping.motion_rao", "the path is too long");
   }
   shipsim_diagnostic inner;
   shipsim_diagnostic_clear(&inner);
@@ -511,9 +497,9 @@ static int load_motion_rao(const char *vessel_path, shipsim_seakeeping_config *s
   if (rc != SHIPSIM_OK) {
     /* The table's own file and line, named in the message of the vessel's field. */
     if (inner.line > 0)
-      return shipsim__config_refuse(diag, "seakeeping.motion_rao", "%s:%u: %s", inner.file,
-                                    inner.line, inner.message);
-    return shipsim__config_refuse(diag, "seakeeping.motion_rao", "%s: %s", path, inner.message);
+      return shipsim_config_refuse(diag, "seakeeping.motion_rao", "%s:%u: %s", inner.file,
+                                   inner.line, inner.message);
+    return shipsim_config_refuse(diag, "seakeeping.motion_rao", "%s: %s", path, inner.message);
   }
   return SHIPSIM_OK;
 }
@@ -558,9 +544,9 @@ static int build_vessel(const char *path, const raw_vessel *raw, shipsim_vessel_
                         shipsim_diagnostic *diag)
 {
   int result;
-  if (copy_text(raw->value.name, &vessel->name) != SHIPSIM_OK ||
-      copy_text(raw->value.description, &vessel->description) != SHIPSIM_OK ||
-      copy_text(raw->value.model, &vessel->model) != SHIPSIM_OK)
+  if (shipsim_config_copy_text(raw->value.name, &vessel->name) != SHIPSIM_OK ||
+      shipsim_config_copy_text(raw->value.description, &vessel->description) != SHIPSIM_OK ||
+      shipsim_config_copy_text(raw->value.model, &vessel->model) != SHIPSIM_OK)
     return SHIPSIM_E_NOMEM;
 
   vessel->particulars = raw->particulars.value;
@@ -597,7 +583,7 @@ static int build_vessel(const char *path, const raw_vessel *raw, shipsim_vessel_
     vessel->seakeeping->drift_forces = given->drift_forces != NULL ? *given->drift_forces : true;
     vessel->seakeeping->motion_rao = NULL;
     vessel->seakeeping->motion_table = NULL;
-    if (copy_text(given->motion_rao, &vessel->seakeeping->motion_rao) != SHIPSIM_OK)
+    if (shipsim_config_copy_text(given->motion_rao, &vessel->seakeeping->motion_rao) != SHIPSIM_OK)
       return SHIPSIM_E_NOMEM;
     if (given->motion_rao != NULL &&
         (result = load_motion_rao(path, vessel->seakeeping, diag)) != SHIPSIM_OK)
@@ -672,8 +658,7 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
                                shipsim_diagnostic *diag)
 {
   shipsim_diagnostic scratch;
-  shipsim__config_file file;
-  raw_vessel *raw = NULL;
+  shipsim_config_yaml *yaml = NULL;
   shipsim_vessel_config *vessel = NULL;
   int result;
 
@@ -684,18 +669,13 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
     shipsim_diagnostic_set(diag, NULL, "no vessel file given");
     return SHIPSIM_E_INVALID;
   }
-  result = shipsim__config_file_read(path, &file, diag);
+  result = shipsim_config_yaml_load(path, &vessel_schema, NULL, &yaml, diag);
   if (result != SHIPSIM_OK)
     return result;
-  result = shipsim__config_document_parse(&file, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
-  result = shipsim__config_cyaml_load(&file, &vessel_schema, (void **)&raw, diag);
-  if (result != SHIPSIM_OK)
-    goto release_file;
 
   vessel = calloc(1, sizeof *vessel);
-  result = vessel != NULL ? build_vessel(path, raw, vessel, diag) : SHIPSIM_E_NOMEM;
+  result = vessel != NULL ? build_vessel(path, shipsim_config_yaml_data(yaml), vessel, diag)
+                          : SHIPSIM_E_NOMEM;
   if (result == SHIPSIM_OK)
     result = shipsim_vessel_config_check(vessel, diag);
   if (result == SHIPSIM_E_NOMEM) {
@@ -704,7 +684,7 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
     goto free_vessel;
   }
   if (result != SHIPSIM_OK) {
-    shipsim__config_diagnostic_place(&file, diag);
+    shipsim_config_yaml_place(yaml, diag);
     goto free_vessel;
   }
   shipsim_diagnostic_clear(diag);
@@ -713,8 +693,6 @@ int shipsim_config_load_vessel(const char *path, shipsim_vessel_config **out,
 
 free_vessel:
   shipsim_config_free_vessel(&vessel);
-  shipsim__config_cyaml_free(&vessel_schema, raw);
-release_file:
-  shipsim__config_file_release(&file);
+  shipsim_config_yaml_free(&yaml);
   return result;
 }
