@@ -8,7 +8,11 @@
  *   heading_warning    |heading deviation| > heading_warning             warning
  *   heading            |heading deviation| > heading_alarm               alarm
  *   saturation         the allocation cannot give the demand for more    warning
- *                      than saturation_time
+ *                      than saturation_time; clears when it has been met
+ *                      for saturation_time again (an off-delay, so that a
+ *                      thruster set working near its limit does not
+ *                      raise and clear the warning every few seconds:
+ *                      ISA-18.2 / IEC 62682 alarm chatter)
  *   gnss_lost          no valid GNSS reading for sensor_timeout          alarm
  *   gnss_rejected      the last GNSS reading was refused (degraded,      warning
  *                      frozen, or off the estimate by more than the gate)
@@ -109,17 +113,25 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
   level(c, SHIPSIM_DP_ALARM_HEADING_WARNING, hold_heading, fabs(heading), s->heading_warning, text);
   level(c, SHIPSIM_DP_ALARM_HEADING, hold_heading, fabs(heading), s->heading_alarm, text);
 
-  if (c->allocation.saturated && c->mode != SHIPSIM_DP_STANDBY) {
+  const bool saturated = c->allocation.saturated && c->mode != SHIPSIM_DP_STANDBY;
+  if (saturated) {
     if (c->saturated_since < 0.0)
       c->saturated_since = t;
+    c->met_since = -1.0;
   } else {
+    if (c->met_since < 0.0)
+      c->met_since = t;
     c->saturated_since = -1.0;
   }
   snprintf(text, sizeof text, "thrusters short by %.0f kN, %.0f kN, %.0f kN m",
            c->allocation.shortfall[0] / 1e3, c->allocation.shortfall[1] / 1e3,
            c->allocation.shortfall[2] / 1e3);
-  set(c, SHIPSIM_DP_ALARM_SATURATION,
-      c->saturated_since >= 0.0 && t - c->saturated_since >= s->saturation_time, text);
+  if (c->mode == SHIPSIM_DP_STANDBY)
+    set(c, SHIPSIM_DP_ALARM_SATURATION, false, "");
+  else if (saturated && t - c->saturated_since >= s->saturation_time)
+    set(c, SHIPSIM_DP_ALARM_SATURATION, true, text);
+  else if (!saturated && t - c->met_since >= s->saturation_time)
+    set(c, SHIPSIM_DP_ALARM_SATURATION, false, "");
 
   /* a sensor that has never reported counts as lost once the console has run for the
    * timeout */

@@ -75,6 +75,7 @@ void shipsim_dp_console_init(shipsim_dp_console *c, const shipsim_dp_model *mode
   c->gnss_time = c->gnss_seen = c->gyro_time = c->mru_time = c->wind_time = -1e9;
   c->started = -1e9;
   c->saturated_since = -1.0;
+  c->met_since = -1.0;
   c->gnss_last_north = c->gnss_last_east = NAN;
 }
 

@@ -63,7 +63,8 @@ typedef struct shipsim_dp_settings {
   double heading_warning, heading_alarm;     /* rad (3 deg, 5 deg) */
   double gnss_hold, gyro_hold;               /* s a reading counts as current (1.0, 0.5) */
   double sensor_timeout;                     /* s without a valid reading: lost (3) */
-  double saturation_time;                    /* s saturated before the alarm (5) */
+  double saturation_time;                    /* s saturated before the warning, and met
+                                                before it clears (5) */
   double gnss_gate;                          /* m: a fix this far off the estimate is
                                                 rejected (10 m + 0.1 m per s since the
                                                 last accepted one) */
@@ -131,7 +132,8 @@ typedef struct shipsim_dp_console {
 
   /* alarms */
   bool alarm_active[SHIPSIM_DP_ALARM_COUNT];
-  double saturated_since;
+  double saturated_since;                    /* start of the saturation run, or -1 */
+  double met_since;                          /* start of the run without it, or -1 */
   shipsim_dp_alarm_event events[SHIPSIM_DP_EVENT_QUEUE];
   unsigned event_head, event_count;
 } shipsim_dp_console;

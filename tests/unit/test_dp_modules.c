@@ -9,6 +9,7 @@
  *     the thrust in force;
  *   - console: an armed auto mode engages with the first estimate; GNSS readings that are
  *     frozen, degraded or far off are refused; alarms rise and clear with hysteresis;
+ *     the saturation warning waits 5 s to rise and 5 s with the demand met to clear;
  *   - line protocol: every verb parses, bad lines are refused with a reason.
  */
 #include <math.h>
@@ -229,6 +230,65 @@ static void test_console_alarms(void **state)
   assert_true(raised >= 6 && cleared >= 2);
 }
 
+/* With no thruster in use every demand saturates: the warning rises after the 5 s of
+ * saturation_time, and once the thrusters are back it stays until the demand has been met
+ * for 5 s (off-delay), so a set working near its limit does not chatter. */
+static void test_console_saturation_off_delay(void **state)
+{
+  (void)state;
+  shipsim_dp_console c;
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  feed(&c, 0.0, 0.0, 0.0, 0.0);
+  shipsim_dp_console_step(&c, 0.0, 0.1, &o);
+  shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
+  for (unsigned j = 0; j < model.thruster_count; j++)
+    shipsim_dp_console_set_thruster(&c, j, false);
+  double t = 0.0;
+  for (; t < 4.9; t += 0.1) {
+    feed(&c, t, 1.0, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_true(c.allocation.saturated);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
+  }
+  for (; t < 6.0; t += 0.1) {
+    feed(&c, t, 1.0, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+  }
+  assert_true(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
+  for (unsigned j = 0; j < model.thruster_count; j++)
+    shipsim_dp_console_set_thruster(&c, j, true);
+  /* the azimuths take a moment to turn back to the demand, so the first steps may still
+   * fall short: count the demand as met from the last step that did not */
+  const double back = t;
+  double met_from = -1.0;
+  bool cleared = false;
+  for (; t < back + 15.0; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    if (c.allocation.saturated)
+      met_from = -1.0;
+    else if (met_from < 0.0)
+      met_from = t;
+    const bool active = c.alarm_active[SHIPSIM_DP_ALARM_SATURATION];
+    if (!active && !cleared) {
+      /* it clears only when the demand has been met for the 5 s */
+      assert_true(met_from >= 0.0 && t - met_from >= 4.95);
+      cleared = true;
+    }
+    assert_false(cleared && active); /* and once cleared it stays so */
+  }
+  assert_true(cleared);
+  assert_true(met_from >= 0.0 && met_from < back + 5.0);
+  unsigned raised = 0;
+  shipsim_dp_alarm_event e;
+  while (shipsim_dp_console_take_event(&c, &e))
+    raised += e.alarm == SHIPSIM_DP_ALARM_SATURATION && e.active;
+  assert_int_equal(raised, 1);
+  assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
+}
+
 static void test_protocol(void **state)
 {
   (void)state;
@@ -269,6 +329,7 @@ int main(void)
       cmocka_unit_test(test_controller_and_preset),
       cmocka_unit_test(test_console_arming_and_gnss_tests),
       cmocka_unit_test(test_console_alarms),
+      cmocka_unit_test(test_console_saturation_off_delay),
       cmocka_unit_test(test_protocol),
   };
   return cmocka_run_group_tests(tests, load, unload);
