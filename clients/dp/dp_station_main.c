@@ -52,7 +52,8 @@ typedef struct station {
   dds_entity_t participant, waitset, state_condition;
   dds_entity_t state_reader, description_reader, status_reader, authority_reader;
   dds_entity_t sensor_readers[4];
-  dds_entity_t thruster_writer, control_writer;
+  dds_entity_t thruster_writer, control_writer, event_writer;
+  uint64_t event_id;
   shipsim_station_link *link;
 
   char vessel_id[64];
@@ -162,11 +163,12 @@ static int open_dds(station *s)
   s->sensor_readers[3] = reader(s, &shipsim_topic_wind_sensor);
   s->thruster_writer = shipsim_writer_create(s->participant, &shipsim_topic_thruster_command);
   s->control_writer = shipsim_writer_create(s->participant, &shipsim_topic_control_request);
+  s->event_writer = shipsim_writer_create(s->participant, &shipsim_topic_event);
   s->waitset = dds_create_waitset(s->participant);
   if (s->state_reader < 0 || s->description_reader < 0 || s->status_reader < 0 ||
       s->authority_reader < 0 || s->sensor_readers[0] < 0 || s->sensor_readers[1] < 0 ||
       s->sensor_readers[2] < 0 || s->sensor_readers[3] < 0 || s->thruster_writer < 0 ||
-      s->control_writer < 0 || s->waitset < 0) {
+      s->control_writer < 0 || s->event_writer < 0 || s->waitset < 0) {
     fprintf(stderr, "%s: cannot create the DDS readers and writers\n", PROGRAM);
     return -1;
   }
@@ -495,10 +497,51 @@ static void run_due(station *s, double t)
   }
 }
 
+/*
+ * A DP alarm on the Event topic, so that the instructor's watch, the helm's alarm banner
+ * and a script see what the DP operator sees: source and station_id this station, code
+ * "dp_" + the alarm's name (dp_position, dp_thruster_failed, ...), severity warning or
+ * alarm (info when cleared, as the server's own clears are).
+ */
+static void publish_alarm(station *s, shipsim_dp_alarm alarm, bool active, bool is_alarm,
+                          double time, const char *what)
+{
+  char code[48], text[200], station_id[96], none[1] = "";
+  snprintf(code, sizeof code, "dp_%s", shipsim_dp_alarm_name(alarm));
+  snprintf(station_id, sizeof station_id, "%s", s->common.station_id);
+  snprintf(text, sizeof text, "DP %s", what);
+  shipsim_Event e;
+  memset(&e, 0, sizeof e);
+  e.schema_version = shipsim_SCHEMA_VERSION;
+  e.event_id = ++s->event_id;
+  e.sim_time_ns = (int64_t)llround(time * 1e9);
+  e.severity = !active ? shipsim_SEVERITY_INFO
+               : is_alarm ? shipsim_SEVERITY_ALARM : shipsim_SEVERITY_WARNING;
+  e.kind = active ? shipsim_EVENT_ALARM : shipsim_EVENT_ALARM_CLEARED;
+  e.source = station_id;
+  e.vessel_id = s->vessel_id;
+  e.station_id = station_id;
+  e.topic = none;
+  e.field = none;
+  e.code = code;
+  e.text = text;
+  dds_write(s->event_writer, &e);
+}
+
+/* On leaving: what this console still shows as raised is cleared for the others. */
+static void clear_alarms_on_exit(station *s)
+{
+  for (unsigned a = 0; a < SHIPSIM_DP_ALARM_COUNT; a++)
+    if (s->console.alarm_active[a])
+      publish_alarm(s, (shipsim_dp_alarm)a, false, false, s->console.time,
+                    "console closed: its alarms are no longer watched");
+}
+
 static void report_alarms(station *s)
 {
   shipsim_dp_alarm_event e;
   while (shipsim_dp_console_take_event(&s->console, &e)) {
+    publish_alarm(s, e.alarm, e.active, e.is_alarm, e.time, e.text);
     snprintf(s->last_reply, sizeof s->last_reply, "%s %s", e.is_alarm ? "ALARM" : "warning", e.text);
     if (!s->view) {
       printf("%.2f %s %s\n", e.time, e.is_alarm ? "ALARM" : "warning", e.text);
@@ -689,6 +732,7 @@ int shipsim_dp_station_main(int argc, char **argv)
     s.view = false;
   rc = run(&s);
   shipsim_dp_view_close();
+  clear_alarms_on_exit(&s);
   control_request(&s, shipsim_CONTROL_RELEASE);
 done:
   shipsim_station_link_destroy(&s.link);

@@ -55,9 +55,15 @@ steps:
     expect: {topic: VesselState, field: pose.north, between: [5.5, 14.5]}
   - during: [552, 610]
     expect: {topic: VesselState, field: pose.east, between: [-4.5, 4.5]}
+  - name: the DP console's alarm reaches the other stations on the Event topic
+    within: [552, 560]
+    expect: {topic: Event, where: {code: dp_gnss_lost, kind: alarm}, field: source, contains: "dp-"}
   - at: 610
     simulation: {action: clear_fault, fault: {kind: gnss_dropout, target: 0}}
   - expect_event: {code: applied}
+  - name: ... and its clearing
+    within: [610, 615]
+    expect: {topic: Event, where: {code: dp_gnss_lost, kind: alarm_cleared}, field: severity, equals: info}
   - name: back on the setpoint once the fix returns
     during: [690, 720]
     expect: {topic: VesselState, field: pose.north, between: [8.5, 11.5]}
@@ -67,6 +73,8 @@ steps:
   - expect_event: {code: applied}
   - at: 720.1
     expect: {topic: VesselState, field: "propulsors[3].failed", equals: true}
+  - within: [720, 725]
+    expect: {topic: Event, where: {code: dp_thruster_failed, kind: alarm}, field: severity, equals: alarm}
   - name: station is kept on the three thrusters left
     during: [722, 840]
     expect: {topic: VesselState, field: pose.north, between: [5.0, 15.0]}
