@@ -109,3 +109,18 @@ propulsors:
       - {name: stop, step: 0, rpm: 0}
       - {name: half ahead, step: 3, rpm: 100}
       - {name: full ahead, step: 4, rpm: 155}
+# Wind loads: Blendermann (1994) offshore-supply row, the nearest shape in his table (a
+# tall block forward, a long open deck aft); the areas are our estimate for the empty
+# ship at transit draught: freeboard 2.5 m over L_oa 165 m, an accommodation block
+# forward 43 m wide, 20 m long and 20 m high, centred 65 m forward, and two buoyancy
+# casings aft, 8 m long and 12 m high, centred 70 m aft. Deck cargo changes all of it:
+# a loaded voyage needs its own file.
+#   frontal  43 x 2.5 + 43 x 20 + 2 x 8 x 12 / 4  = 1 016 m^2 (casings partly shadowed)
+#   lateral  165 x 2.5 + 20 x 20 + 2 x 8 x 12      = 1 004 m^2
+#   centroid 12.5 m forward, 7.1 m above the waterline
+wind:
+  type: offshore_supply
+  frontal_area: 1016.0
+  lateral_area: 1004.0
+  lateral_centroid: [12.5, 7.1]
+  length_overall: 165.0

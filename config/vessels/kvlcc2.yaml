@@ -116,3 +116,17 @@ propulsors:
       - {name: stop, step: 0, rpm: 0}
       - {name: half ahead, step: 3, rpm: 70}
       - {name: full ahead, step: 4, rpm: 105}
+# Wind loads: Blendermann (1994) loaded-tanker row. The MMG data give no above-water
+# geometry; the areas are our estimate for the full-scale KVLCC2 at its design draught
+# (depth 30.0 m, so 9.2 m freeboard; L_oa 333 m assumed), with an accommodation block
+# aft 45 m wide, 30 m long and 22 m high above the deck, centred 140 m aft of amidships:
+#   frontal  58 x 9.2 + 45 x 22        = 1 524 m^2
+#   lateral  333 x 9.2 + 30 x 22       = 3 724 m^2
+#   centroid 24.8 m aft, 7.4 m above the waterline
+# (The model-scale kvlcc2_l7 has no wind block: a towing tank has no wind.)
+wind:
+  type: tanker_loaded
+  frontal_area: 1524.0
+  lateral_area: 3724.0
+  lateral_centroid: [-24.8, 7.4]
+  length_overall: 333.0

@@ -143,3 +143,19 @@ propulsors:
       - {name: half ahead, step: 3, rpm: 70}
       - {name: full ahead, step: 4, rpm: 110}
       - {name: navigation full, step: 5, rpm: 120}
+# Wind loads: Blendermann (1994) container-ship row. Son & Nomoto give no above-water
+# geometry; the areas are our estimate for a 175 m feeder of this hull, not published:
+# L_oa 183 m, freeboard 6.9 m (depth 15.4 m assumed), three tiers of deck containers
+# (7.8 m) over 130 m, a bridge block 15 m long rising 5 m above the containers.
+#   frontal  25.4 x (6.9 + 7.8) + 20 x 5          = 473 m^2
+#   lateral  183 x 6.9 + 130 x 7.8 + 15 x 13       = 2 472 m^2
+#   centroid 7.2 m above the waterline, amidships (the deck cargo forward balances the
+#            bridge aft)
+# With GM 0.3 m the heel is felt: 7.0 deg after 300 s at half ahead in a 20 m/s wind
+# from 90 deg on the port bow (helm amidships: the ship also comes 47 deg up into it).
+wind:
+  type: container_ship
+  frontal_area: 473.0
+  lateral_area: 2472.0
+  lateral_centroid: [0.0, 7.2]
+  length_overall: 183.0

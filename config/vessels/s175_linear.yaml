@@ -77,3 +77,11 @@ propulsors:
       - {name: half ahead, step: 3, rpm: 70}
       - {name: full ahead, step: 4, rpm: 110}
       - {name: navigation full, step: 5, rpm: 150}
+# Wind loads: the same estimate as s175.yaml (Blendermann 1994 container-ship row; areas
+# ours, derived there).
+wind:
+  type: container_ship
+  frontal_area: 473.0
+  lateral_area: 2472.0
+  lateral_centroid: [0.0, 7.2]
+  length_overall: 183.0
