@@ -13,7 +13,8 @@
  *                      thruster set working near its limit does not
  *                      raise and clear the warning every few seconds:
  *                      ISA-18.2 / IEC 62682 alarm chatter)
- *   gnss_lost          no valid GNSS reading for sensor_timeout          alarm
+ *   gnss_lost          no accepted GNSS fix for sensor_timeout (none     alarm
+ *                      came, or every one was refused)
  *   gnss_rejected      the last GNSS reading was refused (degraded,      warning
  *                      frozen, or off the estimate by more than the gate)
  *   gyro_lost          no valid heading for sensor_timeout               alarm
@@ -137,7 +138,7 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
    * timeout */
   const double since_start = t - c->started;
   const bool grace = since_start < s->sensor_timeout;
-  set(c, SHIPSIM_DP_ALARM_GNSS_LOST, !grace && t - c->gnss_seen > s->sensor_timeout,
+  set(c, SHIPSIM_DP_ALARM_GNSS_LOST, !grace && t - c->gnss_time > s->sensor_timeout,
       "no valid GNSS fix: dead reckoning");
   set(c, SHIPSIM_DP_ALARM_GNSS_REJECTED, c->gnss_rejected,
       "GNSS fix refused (degraded, frozen or off the estimate)");

@@ -12,7 +12,8 @@
  *   fix) from the observer's prediction (a jump; the gate widens so that dead reckoning
  *   that has drifted accepts a good fix again);
  *   a reading counts for gnss_hold / gyro_hold seconds (zero-order hold between fixes);
- *   after that its channel dead-reckons, after sensor_timeout it is alarmed as lost; when
+ *   after that its channel dead-reckons, after sensor_timeout without an accepted reading
+ *   (none came, or all were refused) it is alarmed as lost; when
  *   it returns the estimate is put on it and the reference brings the vessel back
  *   (reacquire()).
  * Force the observer sees: tau = B(alpha_fb) K n_fb |n_fb| from the thrusters' rpm and
@@ -72,7 +73,7 @@ void shipsim_dp_console_init(shipsim_dp_console *c, const shipsim_dp_model *mode
   else
     shipsim_dp_reference_limits_default(&c->reference.limits);
   c->mode = SHIPSIM_DP_STANDBY;
-  c->gnss_time = c->gnss_seen = c->gyro_time = c->mru_time = c->wind_time = -1e9;
+  c->gnss_time = c->gyro_time = c->mru_time = c->wind_time = -1e9;
   c->started = -1e9;
   c->saturated_since = -1.0;
   c->met_since = -1.0;
@@ -108,7 +109,6 @@ void shipsim_dp_console_gnss(shipsim_dp_console *c, double time, shipsim_sensor_
     c->gnss_same = 0;
     return;
   }
-  c->gnss_seen = time;
   if (north == c->gnss_last_north && east == c->gnss_last_east)
     c->gnss_same++;
   else
@@ -126,6 +126,10 @@ void shipsim_dp_console_gnss(shipsim_dp_console *c, double time, shipsim_sensor_
       reject = true;
   }
   c->gnss_rejected = reject;
+  /* a refused fix does not count as a reading: gnss_time (the last accepted one) is what
+   * the gate widens with, what dead reckoning and reacquisition go by and what gnss_lost
+   * is raised on, so a receiver that goes on sending frozen or jumped fixes is alarmed as
+   * lost after sensor_timeout as one that sends nothing */
   if (reject)
     return;
   c->gnss_north = north;

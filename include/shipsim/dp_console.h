@@ -110,8 +110,8 @@ typedef struct shipsim_dp_console {
   double ramp_start;
 
   /* measurements */
-  double gnss_north, gnss_east, gnss_time;   /* last accepted fix (antenna) */
-  double gnss_seen;                          /* time of the last valid reading */
+  double gnss_north, gnss_east, gnss_time;   /* last accepted fix (antenna); gnss_lost
+                                                is raised sensor_timeout after it */
   double gnss_last_north, gnss_last_east;
   unsigned gnss_same;
   bool gnss_rejected;

@@ -190,6 +190,56 @@ static void test_console_arming_and_gnss_tests(void **state)
   assert_true(c.gnss_rejected);
 }
 
+/* A receiver that goes on sending fixes that are refused — frozen, or jumped off the
+ * estimate — is as good as none: gnss_lost rises sensor_timeout after the last accepted
+ * fix (not only the gnss_rejected warning), the position dead-reckons, and a good fix
+ * is taken up again (reacquisition: the estimate put on it, a move back). */
+static void test_console_refused_gnss_is_lost(void **state)
+{
+  (void)state;
+  const double jump[2] = {0.0, 30.0};    /* frozen (no jump), then 30 m off */
+  for (int k = 0; k < 2; k++) {
+    shipsim_dp_console c;
+    shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+    shipsim_dp_orders o;
+    char why[160];
+    double t = 0.0;
+    for (; t < 2.0; t += 0.1) {
+      feed(&c, t, 0.0, 0.0, 0.0);
+      shipsim_dp_console_step(&c, t, 0.1, &o);
+    }
+    shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
+    const double bad_from = t;
+    const double *r = c.model.gnss_antenna;
+    for (; t < 8.0; t += 0.1) {
+      /* gyro and MRU fine; the GNSS at 2 Hz sends the same fix (frozen) or a jumped one
+       * with its noise (so that it does not also look frozen) */
+      shipsim_dp_console_gyro(&c, t, SHIPSIM_QUALITY_NORMAL, 0.0, 0.0);
+      shipsim_dp_console_mru(&c, t, SHIPSIM_QUALITY_NORMAL, 0.0, 0.0);
+      if (fmod(t + 1e-6, 0.5) < 0.05)
+        shipsim_dp_console_gnss(&c, t, SHIPSIM_QUALITY_DIFFERENTIAL,
+                                r[0] + jump[k] + (k == 1 ? 1e-3 * t : 0.0), r[1]);
+      shipsim_dp_console_step(&c, t, 0.1, &o);
+      /* not before sensor_timeout of bad fixes */
+      if (t - bad_from < c.settings.sensor_timeout - 0.05)
+        assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GNSS_LOST]);
+    }
+    /* the jumped fixes are refused at once, the frozen one from its 4th repeat (3.5 s);
+     * 4.5 s later the last accepted one is past sensor_timeout: lost, dead reckoning */
+    assert_true(c.gnss_rejected);
+    assert_true(c.alarm_active[SHIPSIM_DP_ALARM_GNSS_LOST]);
+    assert_true(c.position_lost);
+    /* a good fix again (within the gate that has widened since the last accepted one) */
+    feed(&c, t, 0.5, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_false(c.gnss_rejected);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GNSS_LOST]);
+    assert_false(c.position_lost);
+    assert_int_equal(c.mode, SHIPSIM_DP_MOVE);
+    assert_true(fabs(c.observer.eta[0] - 0.5) < 0.05);
+  }
+}
+
 static void test_console_alarms(void **state)
 {
   (void)state;
@@ -328,6 +378,7 @@ int main(void)
       cmocka_unit_test(test_reference_model),
       cmocka_unit_test(test_controller_and_preset),
       cmocka_unit_test(test_console_arming_and_gnss_tests),
+      cmocka_unit_test(test_console_refused_gnss_is_lost),
       cmocka_unit_test(test_console_alarms),
       cmocka_unit_test(test_console_saturation_off_delay),
       cmocka_unit_test(test_protocol),
