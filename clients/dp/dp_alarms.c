@@ -17,7 +17,10 @@
  *                      came, or every one was refused)
  *   gnss_rejected      the last GNSS reading was refused (degraded,      warning
  *                      frozen, or off the estimate by more than the gate)
- *   gyro_lost          no valid heading for sensor_timeout               alarm
+ *   gyro_lost          no accepted heading for sensor_timeout (none      alarm
+ *                      came, or every one was refused)
+ *   gyro_rejected      the last gyro reading was refused (degraded, or   warning
+ *                      frozen: heading and rate repeated exactly)
  *   wind_lost          no valid wind reading for sensor_timeout          warning
  *   mru_lost           no valid MRU reading for sensor_timeout           warning
  *   thruster_failed    a thruster reports failure                        alarm
@@ -36,11 +39,11 @@
 
 static const char *const names[SHIPSIM_DP_ALARM_COUNT] = {
     "position_warning", "position", "heading_warning", "heading", "saturation",
-    "gnss_lost", "gnss_rejected", "gyro_lost", "wind_lost", "mru_lost", "thruster_failed",
-    "server_lost"};
+    "gnss_lost", "gnss_rejected", "gyro_lost", "gyro_rejected", "wind_lost", "mru_lost",
+    "thruster_failed", "server_lost"};
 
 static const bool is_alarm[SHIPSIM_DP_ALARM_COUNT] = {
-    false, true, false, true, false, true, false, true, false, false, true, true};
+    false, true, false, true, false, true, false, true, false, false, false, true, true};
 
 const char *shipsim_dp_alarm_name(shipsim_dp_alarm alarm)
 {
@@ -144,6 +147,8 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
       "GNSS fix refused (degraded, frozen or off the estimate)");
   set(c, SHIPSIM_DP_ALARM_GYRO_LOST, !grace && t - c->gyro_time > s->sensor_timeout,
       "no valid heading: heading dead reckoning");
+  set(c, SHIPSIM_DP_ALARM_GYRO_REJECTED, c->gyro_rejected,
+      "gyro reading refused (degraded or frozen)");
   set(c, SHIPSIM_DP_ALARM_WIND_LOST, !grace && t - c->wind_time > s->sensor_timeout,
       "no valid wind reading: no wind feed-forward");
   set(c, SHIPSIM_DP_ALARM_MRU_LOST, !grace && t - c->mru_time > s->sensor_timeout,

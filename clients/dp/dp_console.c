@@ -11,6 +11,9 @@
  *   when it lies farther than gate = gnss_gate + 0.1 m/s x (time since the last accepted
  *   fix) from the observer's prediction (a jump; the gate widens so that dead reckoning
  *   that has drifted accepts a good fix again);
+ *   a gyro reading is refused when its quality is INVALID or DEGRADED, or when the same
+ *   heading and rate of turn repeat exactly freeze_count times (frozen; not at a rate of
+ *   exactly 0, which a gyro configured without noise gives for real at rest);
  *   a reading counts for gnss_hold / gyro_hold seconds (zero-order hold between fixes);
  *   after that its channel dead-reckons, after sensor_timeout without an accepted reading
  *   (none came, or all were refused) it is alarmed as lost; when
@@ -78,6 +81,7 @@ void shipsim_dp_console_init(shipsim_dp_console *c, const shipsim_dp_model *mode
   c->saturated_since = -1.0;
   c->met_since = -1.0;
   c->gnss_last_north = c->gnss_last_east = NAN;
+  c->gyro_last_heading = c->gyro_last_rate = NAN;
 }
 
 static bool usable(shipsim_sensor_quality q)
@@ -140,10 +144,31 @@ void shipsim_dp_console_gnss(shipsim_dp_console *c, double time, shipsim_sensor_
 void shipsim_dp_console_gyro(shipsim_dp_console *c, double time, shipsim_sensor_quality q,
                              double heading, double rate_of_turn)
 {
-  if (!usable(q) || !isfinite(heading))
+  if (!isfinite(heading) || q == SHIPSIM_QUALITY_INVALID) {
+    c->gyro_same = 0;
+    return;
+  }
+  const double rate = isfinite(rate_of_turn) ? rate_of_turn : 0.0;
+  /* Frozen output, as for the GNSS: the same heading AND rate of turn freeze_count times
+   * in a row (a frozen gyro repeats its last reading with its quality normal; a live
+   * one's noise never repeats exactly, in either). Except at a rate of exactly zero: the
+   * noise of a vessel file may be set to 0 (sensors: noise, rate_noise), and such a gyro
+   * on a vessel at rest repeats (heading, 0) for real. A gyro that freezes while it reads
+   * exactly 0 rad/s is therefore not detected; with any rate noise configured that
+   * reading has probability zero. */
+  if (heading == c->gyro_last_heading && rate == c->gyro_last_rate && rate != 0.0)
+    c->gyro_same++;
+  else
+    c->gyro_same = 0;
+  c->gyro_last_heading = heading;
+  c->gyro_last_rate = rate;
+  /* refused readings do not count: the heading dead-reckons after gyro_hold and gyro_lost
+   * rises sensor_timeout after the last accepted one */
+  c->gyro_rejected = !usable(q) || c->gyro_same + 1 >= c->settings.freeze_count;
+  if (c->gyro_rejected)
     return;
   c->heading = heading;
-  c->rate_of_turn = isfinite(rate_of_turn) ? rate_of_turn : 0.0;
+  c->rate_of_turn = rate;
   c->gyro_time = time;
 }
 

@@ -51,10 +51,11 @@ typedef enum shipsim_dp_alarm {
   SHIPSIM_DP_ALARM_GNSS_LOST = 5,
   SHIPSIM_DP_ALARM_GNSS_REJECTED = 6,
   SHIPSIM_DP_ALARM_GYRO_LOST = 7,
-  SHIPSIM_DP_ALARM_WIND_LOST = 8,
-  SHIPSIM_DP_ALARM_MRU_LOST = 9,
-  SHIPSIM_DP_ALARM_THRUSTER_FAILED = 10,
-  SHIPSIM_DP_ALARM_SERVER_LOST = 11,
+  SHIPSIM_DP_ALARM_GYRO_REJECTED = 8,
+  SHIPSIM_DP_ALARM_WIND_LOST = 9,
+  SHIPSIM_DP_ALARM_MRU_LOST = 10,
+  SHIPSIM_DP_ALARM_THRUSTER_FAILED = 11,
+  SHIPSIM_DP_ALARM_SERVER_LOST = 12,
   SHIPSIM_DP_ALARM_COUNT
 } shipsim_dp_alarm;
 
@@ -68,7 +69,8 @@ typedef struct shipsim_dp_settings {
   double gnss_gate;                          /* m: a fix this far off the estimate is
                                                 rejected (10 m + 0.1 m per s since the
                                                 last accepted one) */
-  unsigned freeze_count;                     /* identical fixes in a row = frozen (4) */
+  unsigned freeze_count;                     /* identical fixes (GNSS) or heading and
+                                                rate readings (gyro) in a row = frozen (4) */
   double joystick_ramp;                      /* s (5) */
   double wind_filter_time;                   /* s, low-pass of the wind feed-forward (2) */
   double arrival_distance, arrival_heading;  /* MOVE ends within these (0.2 m, 0.2 deg) */
@@ -116,7 +118,10 @@ typedef struct shipsim_dp_console {
   unsigned gnss_same;
   bool gnss_rejected;
   bool position_lost, heading_lost;          /* dead reckoning past sensor_timeout */
-  double heading, rate_of_turn, gyro_time;
+  double heading, rate_of_turn, gyro_time;  /* last accepted heading reading */
+  double gyro_last_heading, gyro_last_rate;  /* last reading (frozen-output test) */
+  unsigned gyro_same;
+  bool gyro_rejected;
   double roll, pitch, mru_time;
   double wind_speed, wind_direction, wind_time;  /* apparent, off the bow */
   double wind_load[3];                       /* filtered estimate, body frame */

@@ -10,6 +10,9 @@
  *   - losing the largest thruster (the 655 kN port azimuth): footprint p95 <= 5 m;
  *   - a 60 s GNSS dropout: alarmed, dead reckoning stays within the alarm circle, the
  *     alarm clears and the vessel returns when the fix does;
+ *   - a 120 s gyro freeze in weather from 45 deg: refused and alarmed, heading dead
+ *     reckoning keeps her within the position and heading alarm limits, the alarms clear
+ *     when the gyro lives again;
  *   - auto-position to joystick and back: no jump in the thrust demand (from one control
  *     step to the next within 1 % (to joystick) / 2 % (to auto, the braking ramp of a
  *     drifting vessel) of the capacity per DOF, each thruster within 10 % of its own).
@@ -147,6 +150,49 @@ static void test_gnss_dropout_and_recovery(void **state)
   shipsim_dp_sim_destroy(&sim);
 }
 
+/* The instructor freezes the gyro (gyro_freeze: the last heading and rate repeated,
+ * quality normal) in weather from 45 deg, which turns a vessel that loses her heading:
+ * the console refuses the frozen readings (gyro_rejected), dead-reckons the heading and
+ * raises gyro_lost; she stays on station while it lasts, and the alarms clear when the
+ * gyro lives again. (Taken as good, the frozen heading had the controller hold a heading
+ * she no longer had; she drove off hundreds of metres with no alarm.) */
+static void test_gyro_freeze(void **state)
+{
+  (void)state;
+  shipsim_dp_sim_options o = weather();
+  o.weather.direction = 45.0 * SHIPSIM_DEG;
+  char error[256];
+  shipsim_dp_sim *sim = shipsim_dp_sim_create(&o, error, sizeof error);
+  assert_non_null(sim);
+  shipsim_dp_console *c = shipsim_dp_sim_console(sim);
+  assert_int_equal(shipsim_dp_sim_run_until(sim, 200.0), SHIPSIM_OK);
+  alarm_seen(c, SHIPSIM_DP_ALARM_GYRO_LOST, true);
+  shipsim_dp_sim_sensor_fault(sim, SHIPSIM_SENSOR_GYRO, 0, SHIPSIM_SENSOR_FAULT_FREEZE, 0.0);
+  double worst = 0.0, worst_heading = 0.0;
+  bool lost = false, rejected = false;
+  for (double t = 201.0; t <= 320.0; t += 1.0) {
+    assert_int_equal(shipsim_dp_sim_run_until(sim, t), SHIPSIM_OK);
+    rejected = rejected || c->alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED];
+    lost = lost || c->alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST];
+    shipsim_vessel_state st;
+    shipsim_dp_sim_state(sim, &st);
+    worst = fmax(worst, hypot(st.eta[0], st.eta[1]));
+    worst_heading = fmax(worst_heading, fabs(remainder(st.eta[5], 2.0 * SHIPSIM_PI)));
+  }
+  print_message("gyro frozen 120 s: worst %.2f m, %.2f deg while dead reckoning\n", worst,
+                worst_heading / SHIPSIM_DEG);
+  assert_true(rejected && lost);
+  assert_true(c->heading_lost);
+  assert_true(worst < c->settings.position_alarm);
+  assert_true(worst_heading < c->settings.heading_alarm);
+  shipsim_dp_sim_sensor_fault(sim, SHIPSIM_SENSOR_GYRO, 0, SHIPSIM_SENSOR_FAULT_NONE, 0.0);
+  assert_int_equal(shipsim_dp_sim_run_until(sim, 322.0), SHIPSIM_OK);
+  assert_false(c->alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+  assert_false(c->alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED]);
+  assert_false(c->heading_lost);
+  shipsim_dp_sim_destroy(&sim);
+}
+
 static void test_joystick_to_auto_is_bumpless(void **state)
 {
   (void)state;
@@ -200,6 +246,7 @@ int main(void)
       cmocka_unit_test(test_steps),
       cmocka_unit_test(test_thruster_loss),
       cmocka_unit_test(test_gnss_dropout_and_recovery),
+      cmocka_unit_test(test_gyro_freeze),
       cmocka_unit_test(test_joystick_to_auto_is_bumpless),
   };
   return cmocka_run_group_tests(tests, load, unload);

@@ -8,7 +8,9 @@
  *   - controller: opposes an error, and the bumpless preset makes the next output equal to
  *     the thrust in force;
  *   - console: an armed auto mode engages with the first estimate; GNSS readings that are
- *     frozen, degraded or far off are refused; alarms rise and clear with hysteresis;
+ *     frozen, degraded or far off are refused, and refused for sensor_timeout they are
+ *     lost; a frozen gyro is refused and lost likewise, a noiseless one at rest is not;
+ *     alarms rise and clear with hysteresis;
  *     the saturation warning waits 5 s to rise and 5 s with the demand met to clear;
  *   - line protocol: every verb parses, bad lines are refused with a reason.
  */
@@ -149,15 +151,23 @@ static void test_controller_and_preset(void **state)
     assert_true(fabs(tau[i] - in_force[i]) < 1e-6 * fmax(1.0, fabs(in_force[i])));
 }
 
-/* Feed a console GNSS + gyro readings for the body origin at (n, e, psi). */
-static void feed(shipsim_dp_console *c, double t, double n, double e, double psi)
+/* Feed a console GNSS + gyro readings for the body origin at (n, e, psi), the gyro's rate
+ * of turn `rate`. */
+static void feed_turning(shipsim_dp_console *c, double t, double n, double e, double psi,
+                         double rate)
 {
   const double *r = c->model.gnss_antenna;
-  shipsim_dp_console_gyro(c, t, SHIPSIM_QUALITY_NORMAL, psi, 0.0);
+  shipsim_dp_console_gyro(c, t, SHIPSIM_QUALITY_NORMAL, psi, rate);
   shipsim_dp_console_mru(c, t, SHIPSIM_QUALITY_NORMAL, 0.0, 0.0);
   shipsim_dp_console_gnss(c, t, SHIPSIM_QUALITY_DIFFERENTIAL,
                           n + cos(psi) * r[0] - sin(psi) * r[1] + 1e-9 * t,
                           e + sin(psi) * r[0] + cos(psi) * r[1]);
+}
+
+/* The same with a gyro reading 0 rad/s (a noiseless gyro at rest). */
+static void feed(shipsim_dp_console *c, double t, double n, double e, double psi)
+{
+  feed_turning(c, t, n, e, psi, 0.0);
 }
 
 static void test_console_arming_and_gnss_tests(void **state)
@@ -237,6 +247,62 @@ static void test_console_refused_gnss_is_lost(void **state)
     assert_false(c.position_lost);
     assert_int_equal(c.mode, SHIPSIM_DP_MOVE);
     assert_true(fabs(c.observer.eta[0] - 0.5) < 0.05);
+  }
+}
+
+/* A frozen gyro (the instructor's gyro_freeze: the last heading and rate of turn repeated,
+ * quality normal) is refused from its 4th repeat with the gyro_rejected warning, the
+ * heading dead-reckons, gyro_lost rises sensor_timeout after the last accepted reading,
+ * and a live reading is taken up again. A gyro without noise on a vessel at rest (the
+ * same heading at exactly 0 rad/s, as a vessel file with noise: 0 gives) is not frozen. */
+static void test_console_frozen_gyro(void **state)
+{
+  (void)state;
+  shipsim_dp_console c;
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  const double rate = 2e-4;          /* rad/s, with the noise a live gyro has */
+  double t = 0.0;
+  for (; t < 2.0; t += 0.1) {
+    feed_turning(&c, t, 0.0, 0.0, 0.2 + rate * t, rate);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_false(c.gyro_rejected);
+  }
+  shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
+  const double frozen_from = t, psi = 0.2 + rate * t;
+  unsigned repeats = 0;
+  for (; t < 8.0; t += 0.1) {
+    feed_turning(&c, t, 0.0, 0.0, psi, rate);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    repeats++;
+    /* the first freeze_count - 1 readings cannot be told from live ones */
+    assert_true(c.gyro_rejected == (repeats >= c.settings.freeze_count));
+    assert_true(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED] == c.gyro_rejected);
+    if (t - frozen_from < c.settings.sensor_timeout - 0.05)
+      assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+  }
+  assert_true(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+  assert_true(c.heading_lost);
+  /* the gyro lives again: accepted, taken up (reacquisition), the alarms clear */
+  const double live = 0.21;
+  feed_turning(&c, t, 0.0, 0.0, live, rate);
+  shipsim_dp_console_step(&c, t, 0.1, &o);
+  assert_false(c.gyro_rejected);
+  assert_false(c.heading_lost);
+  assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+  assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED]);
+  assert_int_equal(c.mode, SHIPSIM_DP_MOVE);
+  assert_true(fabs(c.observer.eta[2] - live) < 1e-3);
+
+  /* noiseless and at rest: the same heading at 0 rad/s for 10 s is a live reading */
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  for (t = 0.0; t < 10.0; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.3);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_false(c.gyro_rejected);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED]);
   }
 }
 
@@ -379,6 +445,7 @@ int main(void)
       cmocka_unit_test(test_controller_and_preset),
       cmocka_unit_test(test_console_arming_and_gnss_tests),
       cmocka_unit_test(test_console_refused_gnss_is_lost),
+      cmocka_unit_test(test_console_frozen_gyro),
       cmocka_unit_test(test_console_alarms),
       cmocka_unit_test(test_console_saturation_off_delay),
       cmocka_unit_test(test_protocol),
