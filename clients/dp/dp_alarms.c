@@ -7,8 +7,10 @@
  *   position           deviation > position_alarm                        alarm
  *   heading_warning    |heading deviation| > heading_warning             warning
  *   heading            |heading deviation| > heading_alarm               alarm
- *   saturation         the allocation cannot give the demand for more    warning
- *                      than saturation_time; clears when it has been met
+ *   saturation         the demand is beyond the thrusters' capacity      warning
+ *                      (allocation.capacity_saturated: not while azimuths
+ *                      only turn) for more than saturation_time; clears
+ *                      when it has been within capacity
  *                      for saturation_time again (an off-delay, so that a
  *                      thruster set working near its limit does not
  *                      raise and clear the warning every few seconds:
@@ -117,7 +119,10 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
   level(c, SHIPSIM_DP_ALARM_HEADING_WARNING, hold_heading, fabs(heading), s->heading_warning, text);
   level(c, SHIPSIM_DP_ALARM_HEADING, hold_heading, fabs(heading), s->heading_alarm, text);
 
-  const bool saturated = c->allocation.saturated && c->mode != SHIPSIM_DP_STANDBY;
+  /* capacity_saturated, not saturated: azimuths that are still turning to a new demand
+   * fall short for a while with the thrusters lightly loaded (the anti-windup needs to
+   * know; the operator is told only when the thrusters' capacity is exceeded) */
+  const bool saturated = c->allocation.capacity_saturated && c->mode != SHIPSIM_DP_STANDBY;
   if (saturated) {
     if (c->saturated_since < 0.0)
       c->saturated_since = t;

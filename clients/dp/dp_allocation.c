@@ -40,6 +40,11 @@
  * weather and the forces with it (the priority of Johansen & Fossen, "Control allocation
  * — a survey", Automatica 49(5), 2013, sec. 2.4). Surge and sway share the rest in the
  * least-squares sense.
+ * Two flags tell of a shortfall of more than 1 % of the capacity in a DOF: `saturated`
+ * when stage 1 or stage 3 could not meet the demand — including azimuths still turning
+ * that cannot give it at their present angles — for the controller's anti-windup;
+ * `capacity_saturated` only when stage 1, the azimuths free to point anywhere, could not
+ * (the thrusters' capacity is exceeded), for the operator's saturation warning.
  * Forces are scaled by the total available thrust F (yaw by F L) and thrusts by T_max, so
  * the problem is well conditioned.
  *
@@ -456,7 +461,7 @@ int shipsim_dp_allocate(const shipsim_dp_model *m, const double tau[3],
   }
   if (!(total > 0.0)) {
     memcpy(out->shortfall, tau, sizeof out->shortfall);
-    out->saturated = true;
+    out->saturated = out->capacity_saturated = true;
     return SHIPSIM_OK;
   }
   const double scale[3] = {total, total, total * (m->length > 0.0 ? m->length : 1.0)};
@@ -509,6 +514,14 @@ int shipsim_dp_allocate(const shipsim_dp_model *m, const double tau[3],
   if (r < 0)
     goto failed;
   const double stage1_cost = power_cost(&p, x);
+  double capacity[3];
+  shipsim_dp_capacity(m, capacity);
+  /* beyond capacity: stage 1, with every azimuth free to point anywhere, falls short by
+   * more than 1 % of the capacity in a DOF */
+  bool beyond_capacity = false;
+  for (unsigned k = 0; k < 3 && saturated; k++)
+    if (fabs(row_residual(&p, k, x) * scale[k]) > 0.01 * capacity[k])
+      beyond_capacity = true;
 
   /* stage 2: angles */
   for (unsigned j = 0; j < m->thruster_count; j++) {
@@ -570,13 +583,16 @@ int shipsim_dp_allocate(const shipsim_dp_model *m, const double tau[3],
     out->achieved[1] += out->thrust[j] * sin(a);
     out->achieved[2] += out->thrust[j] * (t->x * sin(a) - t->y * cos(a));
   }
-  double capacity[3];
-  shipsim_dp_capacity(m, capacity);
   for (unsigned k = 0; k < 3; k++) {
     out->shortfall[k] = tau[k] - out->achieved[k];
     if (saturated && fabs(out->shortfall[k]) > 0.01 * capacity[k])
       out->saturated = true;
   }
+  /* saturated is also set while the azimuths turn (stage 3 short at the angles they have
+   * reached), which the anti-windup must know of but is no shortage of thrust;
+   * capacity_saturated only when the thrusters could not give the demand however they
+   * pointed */
+  out->capacity_saturated = out->saturated && beyond_capacity;
   return SHIPSIM_OK;
 
 failed:
@@ -585,7 +601,8 @@ failed:
     out->rpm[j] = 0.0;
   }
   memcpy(out->shortfall, tau, sizeof out->shortfall);
-  out->saturated = true;
+  /* nothing is ordered: the demand is not given at all, which the operator must see */
+  out->saturated = out->capacity_saturated = true;
   out->solver_status = r;
   return SHIPSIM_E_SOLVER;
 }

@@ -117,13 +117,15 @@ int shipsim_dp_bench_main(int argc, char **argv)
            "\"fail_thruster\": %ld, \"seed\": %ld, \"wind_feedforward\": %s, "
            "\"footprint_p95_m\": %.3f, \"footprint_lf_p95_m\": %.3f, \"heading_p95_deg\": %.3f, "
            "\"heading_lf_p95_deg\": %.3f, \"max_excursion_m\": %.3f, "
-           "\"saturated_fraction\": %.4f, \"alarms_raised\": %u, \"cpu_s\": %.2f, "
+           "\"saturated_fraction\": %.4f, \"capacity_saturated_fraction\": %.4f, "
+           "\"alarms_raised\": %u, \"cpu_s\": %.2f, "
            "\"thruster_utilisation\": [",
            vessel->name, path, hs, tp, wind, gusts ? "true" : "false", current, direction, heading,
            minutes, warmup, fail, run.seed,
            feedforward ? "true" : "false", r.footprint_p95, r.footprint_lf_p95,
            r.heading_p95 / SHIPSIM_DEG, r.heading_lf_p95 / SHIPSIM_DEG,
-           r.max_excursion, r.saturated_fraction, r.alarms_raised, r.wall);
+           r.max_excursion, r.saturated_fraction, r.capacity_saturated_fraction,
+           r.alarms_raised, r.wall);
     for (unsigned j = 0; j < r.thruster_count; j++)
       printf("%s{\"name\": \"%s\", \"mean\": %.3f, \"max\": %.3f}", j > 0 ? ", " : "",
              model.thrusters[j].name, r.utilisation_mean[j], r.utilisation_max[j]);
@@ -135,10 +137,10 @@ int shipsim_dp_bench_main(int argc, char **argv)
            minutes, warmup,
            fail >= 0 ? " (a thruster fails at the start)" : "");
     printf("  footprint_p95_m %.3f (low-frequency %.3f)  heading_p95_deg %.3f (low-frequency %.3f)  "
-           "max_excursion_m %.3f  saturated %.1f %%  alarms %u  (%.1f s CPU)\n",
+           "max_excursion_m %.3f  saturated %.1f %% (capacity %.1f %%)  alarms %u  (%.1f s CPU)\n",
            r.footprint_p95, r.footprint_lf_p95, r.heading_p95 / SHIPSIM_DEG,
            r.heading_lf_p95 / SHIPSIM_DEG, r.max_excursion,
-           100.0 * r.saturated_fraction,
+           100.0 * r.saturated_fraction, 100.0 * r.capacity_saturated_fraction,
            r.alarms_raised, r.wall);
     for (unsigned j = 0; j < r.thruster_count; j++)
       printf("  %-26s utilisation mean %5.1f %%  max %5.1f %%%s\n", model.thrusters[j].name,

@@ -56,7 +56,7 @@ int shipsim_dp_trial_keeping(const shipsim_dp_sim_options *options, double warmu
   }
   const shipsim_dp_model *m = &c->model;
   out->thruster_count = m->thruster_count;
-  size_t count = 0, saturated = 0;
+  size_t count = 0, saturated = 0, capacity_saturated = 0;
   for (size_t k = 0; k < n && rc == SHIPSIM_OK; k++) {
     rc = shipsim_dp_sim_run_until(sim, warmup + (double)k * SAMPLE_PERIOD);
     shipsim_vessel_state st;
@@ -78,6 +78,8 @@ int shipsim_dp_trial_keeping(const shipsim_dp_sim_options *options, double warmu
     }
     if (c->allocation.saturated)
       saturated++;
+    if (c->allocation.capacity_saturated)
+      capacity_saturated++;
     if (getenv("SHIPSIM_DP_TRACE") != NULL && k % 10 == 0)
       fprintf(stderr, "t %6.1f pos %6.2f %6.2f psi %6.2f | est %6.2f %6.2f %6.2f | ref %6.2f %6.2f | tau %7.0f %7.0f %9.0f | sat %d | T %6.0f %6.0f %6.0f %6.0f | az %6.1f %6.1f | bias %7.0f %7.0f\n",
               warmup + (double)k * SAMPLE_PERIOD, st.eta[0], st.eta[1], st.eta[5] * 57.2958,
@@ -94,6 +96,7 @@ int shipsim_dp_trial_keeping(const shipsim_dp_sim_options *options, double warmu
   for (unsigned j = 0; j < m->thruster_count; j++)
     out->utilisation_mean[j] /= (double)(count > 0 ? count : 1);
   out->saturated_fraction = (double)saturated / (double)(count > 0 ? count : 1);
+  out->capacity_saturated_fraction = (double)capacity_saturated / (double)(count > 0 ? count : 1);
   out->footprint_p95 = shipsim_percentile(radius, count, 0.95);
   out->footprint_lf_p95 = shipsim_percentile(radius_lf, count, 0.95);
   out->heading_lf_p95 = shipsim_percentile(heading_lf, count, 0.95);

@@ -18,7 +18,10 @@ typedef struct shipsim_dp_keeping_result {
   unsigned thruster_count;
   double utilisation_mean[SHIPSIM_DP_MAX_THRUSTERS];  /* mean |T| / T_max */
   double utilisation_max[SHIPSIM_DP_MAX_THRUSTERS];
-  double saturated_fraction;    /* of the control steps */
+  double saturated_fraction;    /* of the control steps: the demand not given at once
+                                   (allocation.saturated, azimuths turning included) */
+  double capacity_saturated_fraction;  /* of the control steps: the demand beyond the
+                                   thrusters' capacity (allocation.capacity_saturated) */
   double simulated;             /* s measured (after the warm-up) */
   double wall;                  /* s of CPU time for the whole run */
   unsigned alarms_raised;       /* alarm and warning rises during the measurement */

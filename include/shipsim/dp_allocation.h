@@ -22,7 +22,17 @@ typedef struct shipsim_dp_allocation {
   double rpm[SHIPSIM_DP_MAX_THRUSTERS];      /* rev/min for that thrust */
   double achieved[3];                        /* B(alpha) T: what the thrusters give */
   double shortfall[3];                       /* tau - achieved */
-  bool saturated;                            /* the demand was beyond capacity */
+  bool saturated;                            /* the demand was not given (> 1 % of the
+                                                capacity short in a DOF): beyond capacity,
+                                                or the azimuths cannot give it at the
+                                                angles they have turned to yet — what the
+                                                controller's anti-windup goes by */
+  bool capacity_saturated;                   /* the demand is beyond the thrusters'
+                                                capacity: not met (> 1 % short) even with
+                                                the azimuths free to point anywhere
+                                                (stage 1), or no thruster in use — what
+                                                the operator's saturation warning goes by;
+                                                implies saturated */
   int solver_status;                         /* NLopt's result of the last solve (> 0 ok) */
 } shipsim_dp_allocation;
 

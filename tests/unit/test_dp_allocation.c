@@ -3,7 +3,8 @@
  * azimuths of 420 and 655 kN):
  *   - a demand within capacity is met exactly (to 1 kN / 0.1 MN m of solver precision)
  *     once the azimuths have turned where it wants them;
- *   - a demand beyond capacity saturates with the yaw moment kept and surge given up;
+ *   - a demand beyond capacity saturates (saturated and capacity_saturated) with the yaw
+ *     moment kept and surge given up;
  *   - azimuths turn at most max_rate dt per call and never point into a forbidden zone;
  *   - a failed thruster gets nothing, the others carry the demand, and a forbidden zone
  *     that protected it is lifted;
@@ -105,7 +106,7 @@ static void test_beyond_capacity_keeps_yaw(void **state)
   double now[4] = {0};
   shipsim_dp_allocation a;
   settle(&m, tau, now, &a);
-  assert_true(a.saturated);
+  assert_true(a.saturated && a.capacity_saturated);
   assert_true(fabs(a.achieved[2] - tau[2]) < 1e-3 * fabs(tau[2]));  /* yaw kept */
   /* surge and sway share what cannot be given, in the least-squares sense: sway gives a
    * little (it is 2 MN of surge that cannot be had) */
@@ -114,7 +115,7 @@ static void test_beyond_capacity_keeps_yaw(void **state)
   /* yaw beyond capacity too: it still gets everything the thrusters have */
   const double tau2[3] = {0.0, 0.0, 1.0e9};
   settle(&m, tau2, now, &a);
-  assert_true(a.saturated);
+  assert_true(a.saturated && a.capacity_saturated);
   assert_true(a.achieved[2] > 3.0e7);
 }
 

@@ -11,7 +11,8 @@
  *     frozen, degraded or far off are refused, and refused for sensor_timeout they are
  *     lost; a frozen gyro is refused and lost likewise, a noiseless one at rest is not;
  *     alarms rise and clear with hysteresis;
- *     the saturation warning waits 5 s to rise and 5 s with the demand met to clear;
+ *     the saturation warning waits 5 s to rise and 5 s with the demand met to clear, and
+ *     is not raised while azimuths that are still turning fall short of a light demand;
  *   - line protocol: every verb parses, bad lines are refused with a reason.
  */
 #include <math.h>
@@ -365,7 +366,7 @@ static void test_console_saturation_off_delay(void **state)
   for (; t < 4.9; t += 0.1) {
     feed(&c, t, 1.0, 0.0, 0.0);
     shipsim_dp_console_step(&c, t, 0.1, &o);
-    assert_true(c.allocation.saturated);
+    assert_true(c.allocation.saturated && c.allocation.capacity_saturated);
     assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
   }
   for (; t < 6.0; t += 0.1) {
@@ -375,15 +376,17 @@ static void test_console_saturation_off_delay(void **state)
   assert_true(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
   for (unsigned j = 0; j < model.thruster_count; j++)
     shipsim_dp_console_set_thruster(&c, j, true);
-  /* the azimuths take a moment to turn back to the demand, so the first steps may still
-   * fall short: count the demand as met from the last step that did not */
+  /* the thrusters back, the demand is within their capacity again
+   * (capacity_saturated, what the warning goes by; while the azimuths turn back
+   * `saturated` may stay a little longer): count the demand as met from the last step
+   * that was beyond capacity */
   const double back = t;
   double met_from = -1.0;
   bool cleared = false;
   for (; t < back + 15.0; t += 0.1) {
     feed(&c, t, 0.0, 0.0, 0.0);
     shipsim_dp_console_step(&c, t, 0.1, &o);
-    if (c.allocation.saturated)
+    if (c.allocation.capacity_saturated)
       met_from = -1.0;
     else if (met_from < 0.0)
       met_from = t;
@@ -403,6 +406,52 @@ static void test_console_saturation_off_delay(void **state)
     raised += e.alarm == SHIPSIM_DP_ALARM_SATURATION && e.active;
   assert_int_equal(raised, 1);
   assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
+}
+
+/* The operator pushes the stick to 30 % ahead while both azimuths point astern: they
+ * take 18 s to turn round at 10 deg/s, and meanwhile cannot give the surge at the angles
+ * they have reached (allocation.saturated, which holds the integral) although the thrusters
+ * are far from their capacity (capacity_saturated false): no saturation warning. The
+ * same with all thrusters out is beyond capacity and warned of. */
+static void test_console_turning_is_not_saturation(void **state)
+{
+  (void)state;
+  shipsim_dp_console c;
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  double rpm[SHIPSIM_DP_MAX_THRUSTERS] = {0.0}, azimuth[SHIPSIM_DP_MAX_THRUSTERS] = {0.0};
+  bool failed[SHIPSIM_DP_MAX_THRUSTERS] = {false};
+  for (unsigned j = 0; j < model.thruster_count; j++)
+    azimuth[j] = model.thrusters[j].kind == SHIPSIM_DP_AZIMUTH ? SHIPSIM_PI : SHIPSIM_PI / 2.0;
+  assert_int_equal(shipsim_dp_console_set_mode(&c, SHIPSIM_DP_JOYSTICK, why, sizeof why),
+                   SHIPSIM_OK);
+  shipsim_dp_console_set_joystick(&c, 0.3, 0.0, 0.0);
+  unsigned turning = 0;
+  double t = 0.0;
+  for (; t < 15.0; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.0);
+    /* the thrusters do what they were ordered (the azimuths at their rate limit) */
+    shipsim_dp_console_feedback(&c, model.thruster_count, rpm, azimuth, failed);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    for (unsigned j = 0; j < model.thruster_count; j++) {
+      rpm[j] = o.rpm[j];
+      azimuth[j] = o.azimuth[j];
+    }
+    turning += c.allocation.saturated;
+    assert_false(c.allocation.capacity_saturated);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
+  }
+  /* they were short all the while they turned (the case the warning was raised for) */
+  assert_true(turning > 100);
+  for (unsigned j = 0; j < model.thruster_count; j++)
+    shipsim_dp_console_set_thruster(&c, j, false);
+  for (double end = t + 6.0; t < end; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_true(c.allocation.saturated && c.allocation.capacity_saturated);
+  }
+  assert_true(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
 }
 
 static void test_protocol(void **state)
@@ -448,6 +497,7 @@ int main(void)
       cmocka_unit_test(test_console_frozen_gyro),
       cmocka_unit_test(test_console_alarms),
       cmocka_unit_test(test_console_saturation_off_delay),
+      cmocka_unit_test(test_console_turning_is_not_saturation),
       cmocka_unit_test(test_protocol),
   };
   return cmocka_run_group_tests(tests, load, unload);
