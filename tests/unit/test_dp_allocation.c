@@ -1,6 +1,6 @@
 /*
- * test_dp_allocation.c — thrust allocation on the OSV (two bow tunnels, two stern
- * azimuths of 420 and 655 kN):
+ * test_dp_allocation.c — thrust allocation on the OSV of config/vessels/osv.yaml (two
+ * 300 kN bow tunnels, two 655 kN stern azimuths turning at 10 deg/s):
  *   - a demand within capacity is met exactly (to 1 kN / 0.1 MN m of solver precision)
  *     once the azimuths have turned where it wants them;
  *   - a demand beyond capacity saturates (saturated and capacity_saturated) with the yaw
@@ -85,7 +85,7 @@ static void test_within_capacity(void **state)
   for (unsigned c = 0; c < sizeof cases / sizeof cases[0]; c++) {
     double now[4] = {0};
     shipsim_dp_allocation a;
-    /* 30 s at 10 Hz: the azimuths turn where the demand wants them (15 deg/s) */
+    /* 30 s at 10 Hz: the azimuths turn where the demand wants them (10 deg/s) */
     settle(&m, cases[c], now, &a);
     assert_met(&a, cases[c]);
     for (unsigned j = 0; j < 4; j++) {
@@ -102,7 +102,7 @@ static void test_beyond_capacity_keeps_yaw(void **state)
   (void)state;
   shipsim_dp_model m;
   model(&m);
-  const double tau[3] = {3.0e6, 0.0, 1.0e7}; /* surge far beyond 1075 kN */
+  const double tau[3] = {3.0e6, 0.0, 1.0e7}; /* surge far beyond 2 x 655 kN */
   double now[4] = {0};
   shipsim_dp_allocation a;
   settle(&m, tau, now, &a);
