@@ -7,16 +7,22 @@
  *   position           deviation > position_alarm                        alarm
  *   heading_warning    |heading deviation| > heading_warning             warning
  *   heading            |heading deviation| > heading_alarm               alarm
- *   saturation         the allocation cannot give the demand for more    warning
- *                      than saturation_time; clears when it has been met
+ *   saturation         the demand is beyond the thrusters' capacity      warning
+ *                      (allocation.capacity_saturated: not while azimuths
+ *                      only turn) for more than saturation_time; clears
+ *                      when it has been within capacity
  *                      for saturation_time again (an off-delay, so that a
  *                      thruster set working near its limit does not
  *                      raise and clear the warning every few seconds:
  *                      ISA-18.2 / IEC 62682 alarm chatter)
- *   gnss_lost          no valid GNSS reading for sensor_timeout          alarm
+ *   gnss_lost          no accepted GNSS fix for sensor_timeout (none     alarm
+ *                      came, or every one was refused)
  *   gnss_rejected      the last GNSS reading was refused (degraded,      warning
  *                      frozen, or off the estimate by more than the gate)
- *   gyro_lost          no valid heading for sensor_timeout               alarm
+ *   gyro_lost          no accepted heading for sensor_timeout (none      alarm
+ *                      came, or every one was refused)
+ *   gyro_rejected      the last gyro reading was refused (degraded, or   warning
+ *                      frozen: heading and rate repeated exactly)
  *   wind_lost          no valid wind reading for sensor_timeout          warning
  *   mru_lost           no valid MRU reading for sensor_timeout           warning
  *   thruster_failed    a thruster reports failure                        alarm
@@ -35,11 +41,11 @@
 
 static const char *const names[SHIPSIM_DP_ALARM_COUNT] = {
     "position_warning", "position", "heading_warning", "heading", "saturation",
-    "gnss_lost", "gnss_rejected", "gyro_lost", "wind_lost", "mru_lost", "thruster_failed",
-    "server_lost"};
+    "gnss_lost", "gnss_rejected", "gyro_lost", "gyro_rejected", "wind_lost", "mru_lost",
+    "thruster_failed", "server_lost"};
 
 static const bool is_alarm[SHIPSIM_DP_ALARM_COUNT] = {
-    false, true, false, true, false, true, false, true, false, false, true, true};
+    false, true, false, true, false, true, false, true, false, false, false, true, true};
 
 const char *shipsim_dp_alarm_name(shipsim_dp_alarm alarm)
 {
@@ -113,7 +119,10 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
   level(c, SHIPSIM_DP_ALARM_HEADING_WARNING, hold_heading, fabs(heading), s->heading_warning, text);
   level(c, SHIPSIM_DP_ALARM_HEADING, hold_heading, fabs(heading), s->heading_alarm, text);
 
-  const bool saturated = c->allocation.saturated && c->mode != SHIPSIM_DP_STANDBY;
+  /* capacity_saturated, not saturated: azimuths that are still turning to a new demand
+   * fall short for a while with the thrusters lightly loaded (the anti-windup needs to
+   * know; the operator is told only when the thrusters' capacity is exceeded) */
+  const bool saturated = c->allocation.capacity_saturated && c->mode != SHIPSIM_DP_STANDBY;
   if (saturated) {
     if (c->saturated_since < 0.0)
       c->saturated_since = t;
@@ -137,12 +146,14 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
    * timeout */
   const double since_start = t - c->started;
   const bool grace = since_start < s->sensor_timeout;
-  set(c, SHIPSIM_DP_ALARM_GNSS_LOST, !grace && t - c->gnss_seen > s->sensor_timeout,
+  set(c, SHIPSIM_DP_ALARM_GNSS_LOST, !grace && t - c->gnss_time > s->sensor_timeout,
       "no valid GNSS fix: dead reckoning");
   set(c, SHIPSIM_DP_ALARM_GNSS_REJECTED, c->gnss_rejected,
       "GNSS fix refused (degraded, frozen or off the estimate)");
   set(c, SHIPSIM_DP_ALARM_GYRO_LOST, !grace && t - c->gyro_time > s->sensor_timeout,
       "no valid heading: heading dead reckoning");
+  set(c, SHIPSIM_DP_ALARM_GYRO_REJECTED, c->gyro_rejected,
+      "gyro reading refused (degraded or frozen)");
   set(c, SHIPSIM_DP_ALARM_WIND_LOST, !grace && t - c->wind_time > s->sensor_timeout,
       "no valid wind reading: no wind feed-forward");
   set(c, SHIPSIM_DP_ALARM_MRU_LOST, !grace && t - c->mru_time > s->sensor_timeout,

@@ -11,8 +11,12 @@
  *   when it lies farther than gate = gnss_gate + 0.1 m/s x (time since the last accepted
  *   fix) from the observer's prediction (a jump; the gate widens so that dead reckoning
  *   that has drifted accepts a good fix again);
+ *   a gyro reading is refused when its quality is INVALID or DEGRADED, or when the same
+ *   heading and rate of turn repeat exactly freeze_count times (frozen; not at a rate of
+ *   exactly 0, which a gyro configured without noise gives for real at rest);
  *   a reading counts for gnss_hold / gyro_hold seconds (zero-order hold between fixes);
- *   after that its channel dead-reckons, after sensor_timeout it is alarmed as lost; when
+ *   after that its channel dead-reckons, after sensor_timeout without an accepted reading
+ *   (none came, or all were refused) it is alarmed as lost; when
  *   it returns the estimate is put on it and the reference brings the vessel back
  *   (reacquire()).
  * Force the observer sees: tau = B(alpha_fb) K n_fb |n_fb| from the thrusters' rpm and
@@ -72,11 +76,12 @@ void shipsim_dp_console_init(shipsim_dp_console *c, const shipsim_dp_model *mode
   else
     shipsim_dp_reference_limits_default(&c->reference.limits);
   c->mode = SHIPSIM_DP_STANDBY;
-  c->gnss_time = c->gnss_seen = c->gyro_time = c->mru_time = c->wind_time = -1e9;
+  c->gnss_time = c->gyro_time = c->mru_time = c->wind_time = -1e9;
   c->started = -1e9;
   c->saturated_since = -1.0;
   c->met_since = -1.0;
   c->gnss_last_north = c->gnss_last_east = NAN;
+  c->gyro_last_heading = c->gyro_last_rate = NAN;
 }
 
 static bool usable(shipsim_sensor_quality q)
@@ -108,7 +113,6 @@ void shipsim_dp_console_gnss(shipsim_dp_console *c, double time, shipsim_sensor_
     c->gnss_same = 0;
     return;
   }
-  c->gnss_seen = time;
   if (north == c->gnss_last_north && east == c->gnss_last_east)
     c->gnss_same++;
   else
@@ -126,6 +130,10 @@ void shipsim_dp_console_gnss(shipsim_dp_console *c, double time, shipsim_sensor_
       reject = true;
   }
   c->gnss_rejected = reject;
+  /* a refused fix does not count as a reading: gnss_time (the last accepted one) is what
+   * the gate widens with, what dead reckoning and reacquisition go by and what gnss_lost
+   * is raised on, so a receiver that goes on sending frozen or jumped fixes is alarmed as
+   * lost after sensor_timeout as one that sends nothing */
   if (reject)
     return;
   c->gnss_north = north;
@@ -136,10 +144,31 @@ void shipsim_dp_console_gnss(shipsim_dp_console *c, double time, shipsim_sensor_
 void shipsim_dp_console_gyro(shipsim_dp_console *c, double time, shipsim_sensor_quality q,
                              double heading, double rate_of_turn)
 {
-  if (!usable(q) || !isfinite(heading))
+  if (!isfinite(heading) || q == SHIPSIM_QUALITY_INVALID) {
+    c->gyro_same = 0;
+    return;
+  }
+  const double rate = isfinite(rate_of_turn) ? rate_of_turn : 0.0;
+  /* Frozen output, as for the GNSS: the same heading AND rate of turn freeze_count times
+   * in a row (a frozen gyro repeats its last reading with its quality normal; a live
+   * one's noise never repeats exactly, in either). Except at a rate of exactly zero: the
+   * noise of a vessel file may be set to 0 (sensors: noise, rate_noise), and such a gyro
+   * on a vessel at rest repeats (heading, 0) for real. A gyro that freezes while it reads
+   * exactly 0 rad/s is therefore not detected; with any rate noise configured that
+   * reading has probability zero. */
+  if (heading == c->gyro_last_heading && rate == c->gyro_last_rate && rate != 0.0)
+    c->gyro_same++;
+  else
+    c->gyro_same = 0;
+  c->gyro_last_heading = heading;
+  c->gyro_last_rate = rate;
+  /* refused readings do not count: the heading dead-reckons after gyro_hold and gyro_lost
+   * rises sensor_timeout after the last accepted one */
+  c->gyro_rejected = !usable(q) || c->gyro_same + 1 >= c->settings.freeze_count;
+  if (c->gyro_rejected)
     return;
   c->heading = heading;
-  c->rate_of_turn = isfinite(rate_of_turn) ? rate_of_turn : 0.0;
+  c->rate_of_turn = rate;
   c->gyro_time = time;
 }
 

@@ -8,8 +8,11 @@
  *   - controller: opposes an error, and the bumpless preset makes the next output equal to
  *     the thrust in force;
  *   - console: an armed auto mode engages with the first estimate; GNSS readings that are
- *     frozen, degraded or far off are refused; alarms rise and clear with hysteresis;
- *     the saturation warning waits 5 s to rise and 5 s with the demand met to clear;
+ *     frozen, degraded or far off are refused, and refused for sensor_timeout they are
+ *     lost; a frozen gyro is refused and lost likewise, a noiseless one at rest is not;
+ *     alarms rise and clear with hysteresis;
+ *     the saturation warning waits 5 s to rise and 5 s with the demand met to clear, and
+ *     is not raised while azimuths that are still turning fall short of a light demand;
  *   - line protocol: every verb parses, bad lines are refused with a reason.
  */
 #include <math.h>
@@ -149,15 +152,23 @@ static void test_controller_and_preset(void **state)
     assert_true(fabs(tau[i] - in_force[i]) < 1e-6 * fmax(1.0, fabs(in_force[i])));
 }
 
-/* Feed a console GNSS + gyro readings for the body origin at (n, e, psi). */
-static void feed(shipsim_dp_console *c, double t, double n, double e, double psi)
+/* Feed a console GNSS + gyro readings for the body origin at (n, e, psi), the gyro's rate
+ * of turn `rate`. */
+static void feed_turning(shipsim_dp_console *c, double t, double n, double e, double psi,
+                         double rate)
 {
   const double *r = c->model.gnss_antenna;
-  shipsim_dp_console_gyro(c, t, SHIPSIM_QUALITY_NORMAL, psi, 0.0);
+  shipsim_dp_console_gyro(c, t, SHIPSIM_QUALITY_NORMAL, psi, rate);
   shipsim_dp_console_mru(c, t, SHIPSIM_QUALITY_NORMAL, 0.0, 0.0);
   shipsim_dp_console_gnss(c, t, SHIPSIM_QUALITY_DIFFERENTIAL,
                           n + cos(psi) * r[0] - sin(psi) * r[1] + 1e-9 * t,
                           e + sin(psi) * r[0] + cos(psi) * r[1]);
+}
+
+/* The same with a gyro reading 0 rad/s (a noiseless gyro at rest). */
+static void feed(shipsim_dp_console *c, double t, double n, double e, double psi)
+{
+  feed_turning(c, t, n, e, psi, 0.0);
 }
 
 static void test_console_arming_and_gnss_tests(void **state)
@@ -188,6 +199,112 @@ static void test_console_arming_and_gnss_tests(void **state)
   for (int k = 0; k < 5; k++)
     shipsim_dp_console_gnss(&c, 0.5 + 0.5 * k, SHIPSIM_QUALITY_DIFFERENTIAL, 3.25, 4.25);
   assert_true(c.gnss_rejected);
+}
+
+/* A receiver that goes on sending fixes that are refused — frozen, or jumped off the
+ * estimate — is as good as none: gnss_lost rises sensor_timeout after the last accepted
+ * fix (not only the gnss_rejected warning), the position dead-reckons, and a good fix
+ * is taken up again (reacquisition: the estimate put on it, a move back). */
+static void test_console_refused_gnss_is_lost(void **state)
+{
+  (void)state;
+  const double jump[2] = {0.0, 30.0};    /* frozen (no jump), then 30 m off */
+  for (int k = 0; k < 2; k++) {
+    shipsim_dp_console c;
+    shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+    shipsim_dp_orders o;
+    char why[160];
+    double t = 0.0;
+    for (; t < 2.0; t += 0.1) {
+      feed(&c, t, 0.0, 0.0, 0.0);
+      shipsim_dp_console_step(&c, t, 0.1, &o);
+    }
+    shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
+    const double bad_from = t;
+    const double *r = c.model.gnss_antenna;
+    for (; t < 8.0; t += 0.1) {
+      /* gyro and MRU fine; the GNSS at 2 Hz sends the same fix (frozen) or a jumped one
+       * with its noise (so that it does not also look frozen) */
+      shipsim_dp_console_gyro(&c, t, SHIPSIM_QUALITY_NORMAL, 0.0, 0.0);
+      shipsim_dp_console_mru(&c, t, SHIPSIM_QUALITY_NORMAL, 0.0, 0.0);
+      if (fmod(t + 1e-6, 0.5) < 0.05)
+        shipsim_dp_console_gnss(&c, t, SHIPSIM_QUALITY_DIFFERENTIAL,
+                                r[0] + jump[k] + (k == 1 ? 1e-3 * t : 0.0), r[1]);
+      shipsim_dp_console_step(&c, t, 0.1, &o);
+      /* not before sensor_timeout of bad fixes */
+      if (t - bad_from < c.settings.sensor_timeout - 0.05)
+        assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GNSS_LOST]);
+    }
+    /* the jumped fixes are refused at once, the frozen one from its 4th repeat (3.5 s);
+     * 4.5 s later the last accepted one is past sensor_timeout: lost, dead reckoning */
+    assert_true(c.gnss_rejected);
+    assert_true(c.alarm_active[SHIPSIM_DP_ALARM_GNSS_LOST]);
+    assert_true(c.position_lost);
+    /* a good fix again (within the gate that has widened since the last accepted one) */
+    feed(&c, t, 0.5, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_false(c.gnss_rejected);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GNSS_LOST]);
+    assert_false(c.position_lost);
+    assert_int_equal(c.mode, SHIPSIM_DP_MOVE);
+    assert_true(fabs(c.observer.eta[0] - 0.5) < 0.05);
+  }
+}
+
+/* A frozen gyro (the instructor's gyro_freeze: the last heading and rate of turn repeated,
+ * quality normal) is refused from its 4th repeat with the gyro_rejected warning, the
+ * heading dead-reckons, gyro_lost rises sensor_timeout after the last accepted reading,
+ * and a live reading is taken up again. A gyro without noise on a vessel at rest (the
+ * same heading at exactly 0 rad/s, as a vessel file with noise: 0 gives) is not frozen. */
+static void test_console_frozen_gyro(void **state)
+{
+  (void)state;
+  shipsim_dp_console c;
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  const double rate = 2e-4;          /* rad/s, with the noise a live gyro has */
+  double t = 0.0;
+  for (; t < 2.0; t += 0.1) {
+    feed_turning(&c, t, 0.0, 0.0, 0.2 + rate * t, rate);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_false(c.gyro_rejected);
+  }
+  shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
+  const double frozen_from = t, psi = 0.2 + rate * t;
+  unsigned repeats = 0;
+  for (; t < 8.0; t += 0.1) {
+    feed_turning(&c, t, 0.0, 0.0, psi, rate);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    repeats++;
+    /* the first freeze_count - 1 readings cannot be told from live ones */
+    assert_true(c.gyro_rejected == (repeats >= c.settings.freeze_count));
+    assert_true(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED] == c.gyro_rejected);
+    if (t - frozen_from < c.settings.sensor_timeout - 0.05)
+      assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+  }
+  assert_true(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+  assert_true(c.heading_lost);
+  /* the gyro lives again: accepted, taken up (reacquisition), the alarms clear */
+  const double live = 0.21;
+  feed_turning(&c, t, 0.0, 0.0, live, rate);
+  shipsim_dp_console_step(&c, t, 0.1, &o);
+  assert_false(c.gyro_rejected);
+  assert_false(c.heading_lost);
+  assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+  assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED]);
+  assert_int_equal(c.mode, SHIPSIM_DP_MOVE);
+  assert_true(fabs(c.observer.eta[2] - live) < 1e-3);
+
+  /* noiseless and at rest: the same heading at 0 rad/s for 10 s is a live reading */
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  for (t = 0.0; t < 10.0; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.3);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_false(c.gyro_rejected);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_REJECTED]);
+  }
 }
 
 static void test_console_alarms(void **state)
@@ -249,7 +366,7 @@ static void test_console_saturation_off_delay(void **state)
   for (; t < 4.9; t += 0.1) {
     feed(&c, t, 1.0, 0.0, 0.0);
     shipsim_dp_console_step(&c, t, 0.1, &o);
-    assert_true(c.allocation.saturated);
+    assert_true(c.allocation.saturated && c.allocation.capacity_saturated);
     assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
   }
   for (; t < 6.0; t += 0.1) {
@@ -259,15 +376,17 @@ static void test_console_saturation_off_delay(void **state)
   assert_true(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
   for (unsigned j = 0; j < model.thruster_count; j++)
     shipsim_dp_console_set_thruster(&c, j, true);
-  /* the azimuths take a moment to turn back to the demand, so the first steps may still
-   * fall short: count the demand as met from the last step that did not */
+  /* the thrusters back, the demand is within their capacity again
+   * (capacity_saturated, what the warning goes by; while the azimuths turn back
+   * `saturated` may stay a little longer): count the demand as met from the last step
+   * that was beyond capacity */
   const double back = t;
   double met_from = -1.0;
   bool cleared = false;
   for (; t < back + 15.0; t += 0.1) {
     feed(&c, t, 0.0, 0.0, 0.0);
     shipsim_dp_console_step(&c, t, 0.1, &o);
-    if (c.allocation.saturated)
+    if (c.allocation.capacity_saturated)
       met_from = -1.0;
     else if (met_from < 0.0)
       met_from = t;
@@ -287,6 +406,52 @@ static void test_console_saturation_off_delay(void **state)
     raised += e.alarm == SHIPSIM_DP_ALARM_SATURATION && e.active;
   assert_int_equal(raised, 1);
   assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
+}
+
+/* The operator pushes the stick to 30 % ahead while both azimuths point astern: they
+ * take 18 s to turn round at 10 deg/s, and meanwhile cannot give the surge at the angles
+ * they have reached (allocation.saturated, which holds the integral) although the thrusters
+ * are far from their capacity (capacity_saturated false): no saturation warning. The
+ * same with all thrusters out is beyond capacity and warned of. */
+static void test_console_turning_is_not_saturation(void **state)
+{
+  (void)state;
+  shipsim_dp_console c;
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  double rpm[SHIPSIM_DP_MAX_THRUSTERS] = {0.0}, azimuth[SHIPSIM_DP_MAX_THRUSTERS] = {0.0};
+  bool failed[SHIPSIM_DP_MAX_THRUSTERS] = {false};
+  for (unsigned j = 0; j < model.thruster_count; j++)
+    azimuth[j] = model.thrusters[j].kind == SHIPSIM_DP_AZIMUTH ? SHIPSIM_PI : SHIPSIM_PI / 2.0;
+  assert_int_equal(shipsim_dp_console_set_mode(&c, SHIPSIM_DP_JOYSTICK, why, sizeof why),
+                   SHIPSIM_OK);
+  shipsim_dp_console_set_joystick(&c, 0.3, 0.0, 0.0);
+  unsigned turning = 0;
+  double t = 0.0;
+  for (; t < 15.0; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.0);
+    /* the thrusters do what they were ordered (the azimuths at their rate limit) */
+    shipsim_dp_console_feedback(&c, model.thruster_count, rpm, azimuth, failed);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    for (unsigned j = 0; j < model.thruster_count; j++) {
+      rpm[j] = o.rpm[j];
+      azimuth[j] = o.azimuth[j];
+    }
+    turning += c.allocation.saturated;
+    assert_false(c.allocation.capacity_saturated);
+    assert_false(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
+  }
+  /* they were short all the while they turned (the case the warning was raised for) */
+  assert_true(turning > 100);
+  for (unsigned j = 0; j < model.thruster_count; j++)
+    shipsim_dp_console_set_thruster(&c, j, false);
+  for (double end = t + 6.0; t < end; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    assert_true(c.allocation.saturated && c.allocation.capacity_saturated);
+  }
+  assert_true(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
 }
 
 static void test_protocol(void **state)
@@ -328,8 +493,11 @@ int main(void)
       cmocka_unit_test(test_reference_model),
       cmocka_unit_test(test_controller_and_preset),
       cmocka_unit_test(test_console_arming_and_gnss_tests),
+      cmocka_unit_test(test_console_refused_gnss_is_lost),
+      cmocka_unit_test(test_console_frozen_gyro),
       cmocka_unit_test(test_console_alarms),
       cmocka_unit_test(test_console_saturation_off_delay),
+      cmocka_unit_test(test_console_turning_is_not_saturation),
       cmocka_unit_test(test_protocol),
   };
   return cmocka_run_group_tests(tests, load, unload);
