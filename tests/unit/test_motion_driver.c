@@ -60,6 +60,15 @@ static shipsim_motion_driver *driver_for(const shipsim_platform_config *c,
  * from midships, is metres for a degree of pitch. */
 static const double body_origin[3] = {0.0, 0.0, 0.0};
 
+/* The rescue tug's bridge (config/vessels/rescue_tug.yaml gives no bridge; our estimate
+ * from its file): the wheelhouse on top of the forward superstructure (wind
+ * lateral_centroid x = 8 m of a 40 m x 10 m superstructure, so it spans about x = -12 ..
+ * +28 m), near its front, x = +20 m on the centre line; eye height 2 m of freeboard
+ * (depth 8.5 m - draught 6.5 m) + 10 m of superstructure = 12 m above the waterline. Body
+ * origin midships on the waterline, z down. The platform file's cue point is the S-175's
+ * bridge, 60 m aft: beyond the 80 m tug's stern. */
+static const double tug_bridge[3] = {20.0, 0.0, -12.0};
+
 static motion_source violent_sea(void)
 {
   if (VIOLENT_SEA_SCENARIO == NULL)
@@ -367,14 +376,39 @@ static void sustained_acceleration_washes_out_to_neutral(void **state)
 static void violent_sea_keeps_every_leg_limit(void **state, shipsim_platform_mode mode)
 {
   const shipsim_platform_config *c = *state;
-  shipsim_motion_driver *d = driver_for(c, mode);
+  shipsim_motion_driver *d = driver_at(c, mode, VIOLENT_SEA_SCENARIO != NULL ? tug_bridge : NULL);
   motion_source sea = violent_sea();
   motion_run_stats stats;
   motion_run_stats_init(&stats);
   double now = 0.0;
   motion_run_engaged(d, &sea, H, &now, VIOLENT_SEA_SECONDS, &stats, NULL, NULL);
-  print_message("%s, %.0f s of violent sea: ", shipsim_platform_mode_name(mode), now);
+  print_message("%s, %.0f s of violent sea: peak leg jerk %.1f m/s^3; ",
+                shipsim_platform_mode_name(mode), now, stats.max_jerk);
   assert_within_leg_limits(c, &stats);
+  /*
+   * The sea must have exercised the platform: a calm sea would pass the limits above
+   * trivially (the default scenario's calm keeps every leg at neutral). Measured at the
+   * tug's bridge over the hour (second-order limiter): cueing, legs 1.0472 .. 1.1802 m
+   * (excursion 0.070 m, 37 % of the usable half-stroke of 0.19 m), |v| 0.049 m/s (10 %
+   * of the limit); replication, legs 0.9207 .. 1.2743 m (0.190 m, 100 %), |v| 0.310 m/s
+   * (62 %), |a| 2.13 m/s^2 (27 %). Asked: about half of each.
+   */
+  const shipsim_stewart_geometry *g = &c->geometry;
+  const double neutral = c->neutral_lengths[0];
+  const double half_stroke = 0.5 * (g->max_length - g->min_length) - c->stroke_margin;
+  const double excursion = fmax(stats.max_length - neutral, neutral - stats.min_length);
+  print_message("  used: excursion %.0f %% of the half-stroke, |v| %.0f %%, |a| %.0f %% of "
+                "the limits\n", 100.0 * excursion / half_stroke,
+                100.0 * stats.max_speed / g->max_velocity,
+                100.0 * stats.max_acceleration / g->max_acceleration);
+  if (mode == SHIPSIM_PLATFORM_CUEING) {
+    assert_true(excursion > 0.18 * half_stroke);
+    assert_true(stats.max_speed > 0.05 * g->max_velocity);
+  } else {
+    assert_true(excursion > 0.5 * half_stroke);
+    assert_true(stats.max_speed > 0.3 * g->max_velocity);
+    assert_true(stats.max_acceleration > 0.13 * g->max_acceleration);
+  }
   motion_source_destroy(&sea);
   shipsim_motion_driver_destroy(&d);
 }
