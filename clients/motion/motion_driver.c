@@ -90,7 +90,8 @@ shipsim_motion_driver *shipsim_motion_driver_create(const shipsim_platform_confi
   for (int i = 0; ok && i < SHIPSIM_STEWART_LEGS; i++)
     ok = shipsim_motion_limiter_init(&d->legs[i], g->min_length, g->max_length, g->max_velocity,
                                      g->max_acceleration, config->limiter_bandwidth, d->h,
-                                     config->neutral_lengths[i]);
+                                     config->neutral_lengths[i]) &&
+         shipsim_motion_limiter_set_jerk(&d->legs[i], config->max_jerk);
   if (!ok) {
     shipsim_diagnostic_set(diag, "rate",
                            "%.0f Hz is too coarse a step for the washout filters of this "
@@ -125,7 +126,8 @@ int shipsim_motion_driver_set_period_tolerance(shipsim_motion_driver *d, double 
     if (!shipsim_motion_limiter_init(&d->legs[i], g->min_length, g->max_length,
                                      keep * g->max_velocity, keep * keep * g->max_acceleration,
                                      d->config->limiter_bandwidth, d->h,
-                                     d->config->neutral_lengths[i]))
+                                     d->config->neutral_lengths[i]) ||
+        !shipsim_motion_limiter_set_jerk(&d->legs[i], keep * keep * keep * d->config->max_jerk))
       return SHIPSIM_E_RANGE;
   return SHIPSIM_OK;
 }

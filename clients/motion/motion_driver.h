@@ -12,7 +12,7 @@
  *             workspace soft limit per axis (motion_limits.h)
  *   blend     pose = b * pose, b in [0, 1] the engage ramp (ramp.h): 0 = neutral
  *   legs      inverse kinematics (stewart.h), each leg target soft-limited into its
- *             stroke, then a second-order limiter per leg: stroke, velocity and
+ *             stroke, then a jerk-bounded limiter per leg: stroke, velocity, jerk and
  *             acceleration are never exceeded
  *   reached   forward kinematics of the leg lengths from the last pose reached
  *
@@ -95,7 +95,7 @@ void shipsim_motion_driver_destroy(shipsim_motion_driver **driver);
 /*
  * The output periods may run up to `fraction` (in [0, 0.1]) shorter than 1 / rate (the
  * station moves its tick phase): the leg limiters then keep velocity and acceleration to
- * (1 - fraction) and (1 - fraction)^2 of the limits, so that the legs stay within them
+ * (1 - fraction) and (1 - fraction)^2 of the limits (the jerk to (1 - fraction)^3), so that the legs stay within them
  * in real time too. Only while PARKED; returns SHIPSIM_OK, SHIPSIM_E_STATE or
  * SHIPSIM_E_RANGE.
  */

@@ -10,7 +10,8 @@
  *    cue too large is scaled down without a corner; clipping would put a corner in the
  *    position, an infinite acceleration the trainee feels as a knock.
  *
- * 2. second-order limiter (shipsim_motion_limiter): the last guard, one per leg. It
+ * 2. second-order limiter (shipsim_motion_limiter): the last guard (the washout tilt; the
+ *    legs use it third order, shipsim_motion_limiter_set_jerk, see motion_limits.c). It
  *    follows a target sequence with a double integrator whose acceleration is chosen
  *    every step as
  *
@@ -63,6 +64,13 @@ typedef struct shipsim_motion_limiter {
   double kp, kd;                /* tracking gains (from omega) */
   double position, velocity, acceleration;
   double target, previous_target;  /* x_d[k], x_d[k-1] */
+  /* Third order (shipsim_motion_limiter_set_jerk): jerk bound, x_d[k-2], gains on the
+   * acceleration error, the longest braking looked ahead (steps). */
+  double max_jerk;              /* HUGE_VAL: second order */
+  double older_target;
+  double k3[3];                 /* jerk = j_ff + k3 . (x_d - x, v_d - v, a_d - a) */
+  int brake_steps;
+  double omega;
 } shipsim_motion_limiter;
 
 /*
@@ -72,6 +80,13 @@ typedef struct shipsim_motion_limiter {
 bool shipsim_motion_limiter_init(shipsim_motion_limiter *l, double min, double max,
                                  double max_velocity, double max_acceleration, double omega,
                                  double h, double position);
+
+/*
+ * Make it third order: the jerk too is bounded by max_jerk (> 0, finite), the stroke,
+ * velocity and acceleration limits are kept as before. Call after init; returns false on
+ * a bad value. See motion_limits.c for the method.
+ */
+bool shipsim_motion_limiter_set_jerk(shipsim_motion_limiter *l, double max_jerk);
 
 /* Put the limiter at rest at `position`, with that as its target history. */
 void shipsim_motion_limiter_reset(shipsim_motion_limiter *l, double position);

@@ -82,6 +82,8 @@ static int check_legs(shipsim_platform_config *c, shipsim_diagnostic *diag)
     r = refuse(diag, "legs.stroke_knee", "must be from 0 to 0.95, got %g", c->stroke_knee);
   if (r == SHIPSIM_OK)
     r = in_range(diag, "legs.limiter_bandwidth", c->limiter_bandwidth, RADIANS_PER_S(1000.0));
+  if (r == SHIPSIM_OK)
+    r = in_range(diag, "legs.max_jerk", c->max_jerk, (range){0.0, 1.0e5, false, 1.0, "m/s^3"});
   return r;
 }
 

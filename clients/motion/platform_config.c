@@ -18,6 +18,10 @@
  *                                                 20 % of the half-stroke (motion_limits.h)
  *   legs.limiter_bandwidth               30 rad/s the limiters recover a tracking error in
  *                                                 ~0.1 s, far above the cue's 0.05-2 Hz
+ *   legs.max_jerk                        100 m/s^3 the leg limiters bound the jerk too:
+ *                                                 a_max (8 m/s^2) is reached in 0.08 s;
+ *                                                 a clip reverses a_max in one step
+ *                                                 (3 200 m/s^3 at 200 Hz)
  *   workspace.surge, sway                0.2 m    (each way) a margin inside what each
  *   workspace.heave                      0.15 m   axis reaches alone on a 1.5 m-class
  *   workspace.roll_deg, pitch_deg        15 deg   hexapod, for combined motion
@@ -80,7 +84,7 @@ typedef struct raw_geometry {
 
 typedef struct raw_legs {
   double min_length, max_length, max_velocity, max_acceleration;
-  double *stroke_margin, *stroke_knee, *limiter_bandwidth;
+  double *stroke_margin, *stroke_knee, *limiter_bandwidth, *max_jerk;
 } raw_legs;
 
 typedef struct raw_workspace {
@@ -145,6 +149,7 @@ static const cyaml_schema_field_t legs_fields[] = {
     CYAML_FIELD_FLOAT_PTR("stroke_margin", OPTIONAL, raw_legs, stroke_margin),
     CYAML_FIELD_FLOAT_PTR("stroke_knee", OPTIONAL, raw_legs, stroke_knee),
     CYAML_FIELD_FLOAT_PTR("limiter_bandwidth", OPTIONAL, raw_legs, limiter_bandwidth),
+    CYAML_FIELD_FLOAT_PTR("max_jerk", OPTIONAL, raw_legs, max_jerk),
     CYAML_FIELD_END,
 };
 
@@ -272,6 +277,7 @@ static int build_platform(const raw_platform *raw, shipsim_platform_config *c)
   c->stroke_margin = or_default(raw->legs.stroke_margin, 0.01);
   c->stroke_knee = or_default(raw->legs.stroke_knee, 0.8);
   c->limiter_bandwidth = or_default(raw->legs.limiter_bandwidth, 30.0);
+  c->max_jerk = or_default(raw->legs.max_jerk, 100.0);
 
   const raw_workspace *w = &raw->workspace;
   c->workspace[0] = or_default(w->surge, 0.2);

@@ -32,7 +32,8 @@ typedef struct shipsim_platform_config {
   double engage_time, disengage_time;   /* s, neutral <-> cue */
   double park_time;                     /* s, return to neutral when the state is lost */
   double state_timeout;                 /* s without VesselState that counts as lost */
-  double limiter_bandwidth;             /* rad/s, tracking of the second-order limiters */
+  double limiter_bandwidth;             /* rad/s, tracking of the leg limiters */
+  double max_jerk;                      /* m/s^3, each leg (legs.max_jerk) */
   double neutral_lengths[SHIPSIM_STEWART_LEGS];   /* computed: legs at the neutral pose */
   shipsim_washout_params washout;
   shipsim_replication_params replication;

@@ -41,6 +41,7 @@ legs:
   max_length: 1.31                    # m, fully extended
   max_velocity: 0.5                   # m/s
   max_acceleration: 8.0               # m/s^2
+  max_jerk: 100.0                     # m/s^3: 0 -> 8 m/s^2 in 0.08 s
   stroke_margin: 0.01                 # m kept free at each end (soft stops)
 
 workspace:                            # soft limits of the pose, each way

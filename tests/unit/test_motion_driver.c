@@ -423,6 +423,34 @@ static void violent_sea_replication(void **state)
   violent_sea_keeps_every_leg_limit(state, SHIPSIM_PLATFORM_REPLICATION);
 }
 
+/*
+ * The limiter acting hard: replication at the platform file's S-175 bridge in the
+ * synthetic Hs 8 m beam sea, where a degree of pitch is a metre of heave, drives the legs
+ * to their velocity and acceleration limits. The second-order limiter then reversed the
+ * acceleration in one step: 3 200 m/s^3 (2 a_max / h). The jerk seen at the output rate
+ * (finite difference of the leg accelerations) must stay within legs.max_jerk; the
+ * tolerance is the rounding of a / h.
+ */
+static void leg_jerk_is_bounded_while_the_limiter_acts(void **state)
+{
+  const shipsim_platform_config *c = *state;
+  shipsim_motion_driver *d = driver_for(c, SHIPSIM_PLATFORM_REPLICATION);
+  motion_source sea = motion_source_beam_sea(1.0);
+  motion_run_stats stats;
+  motion_run_stats_init(&stats);
+  double now = 0.0;
+  motion_run_engaged(d, &sea, H, &now, 300.0, &stats, NULL, NULL);
+  print_message("replication at the S-175 bridge, synthetic Hs 8 m: peak leg jerk %.3f m/s^3 "
+                "(limit %.0f); ", stats.max_jerk, c->max_jerk);
+  assert_within_leg_limits(c, &stats);
+  const shipsim_stewart_geometry *g = &c->geometry;
+  assert_true(stats.max_speed > 0.99 * g->max_velocity);   /* the limiter acted */
+  assert_true((stats.flags_seen & SHIPSIM_MOTION_LIMIT_LEG_VELOCITY) != 0);
+  assert_true(stats.max_jerk <= c->max_jerk + 1e-6);
+  motion_source_destroy(&sea);
+  shipsim_motion_driver_destroy(&d);
+}
+
 static void period_tolerance_derates_the_legs(void **state)
 {
   /* the station moves its ticks by up to 2 % of a period: the legs then keep 98 % of the
@@ -532,6 +560,7 @@ int main(void)
       cmocka_unit_test(sustained_acceleration_washes_out_to_neutral),
       cmocka_unit_test(violent_sea_cueing),
       cmocka_unit_test(violent_sea_replication),
+      cmocka_unit_test(leg_jerk_is_bounded_while_the_limiter_acts),
       cmocka_unit_test(period_tolerance_derates_the_legs),
       cmocka_unit_test(replication_reproduces_roll_and_pitch),
       cmocka_unit_test(runs_on_a_scenario_of_the_core),

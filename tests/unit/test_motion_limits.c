@@ -162,6 +162,88 @@ static void limiter_recovers_without_overshoot(void **state)
   assert_near(l.velocity, 0.0, 1e-9);
 }
 
+/* ---- third order: the jerk bounded too ---- */
+
+#define JERK 100.0
+/* The finite difference of the accelerations is the jerk the limiter chose; allow for
+ * the rounding of a / h (a ~ 8 m/s^2, h = 0.002: ~1e-11 m/s^3). */
+#define JERK_TOLERANCE 1e-6
+
+static void jerk_limiter_at(shipsim_motion_limiter *l, double h)
+{
+  assert_true(shipsim_motion_limiter_init(l, 0.91, 1.31, 0.5, 8.0, 30.0, h, 1.11));
+  assert_true(shipsim_motion_limiter_set_jerk(l, JERK));
+}
+
+static void jerk_limiter_never_breaks_its_limits(void **state)
+{
+  (void)state;
+  const double h = 0.002, low = 0.91, high = 1.31, V = 0.5, A = 8.0;
+  shipsim_motion_limiter l;
+  jerk_limiter_at(&l, h);
+  uint64_t seed = 7;
+  double target = 1.11, last_a = 0.0, peak_jerk = 0.0, peak_a = 0.0, peak_v = 0.0;
+  unsigned seen = 0;
+  for (int k = 0; k < 500000; k++) {
+    if (k % 250 == 0 || uniform(&seed, 0.0, 1.0) < 0.002)
+      target = uniform(&seed, 0.5, 1.7);
+    seen |= shipsim_motion_limiter_step(&l, target);
+    assert_true(l.position >= low - 1e-12 && l.position <= high + 1e-12);
+    assert_true(fabs(l.velocity) <= V + 1e-12);
+    assert_true(fabs(l.acceleration) <= A + 1e-12);
+    const double jerk = fabs(l.acceleration - last_a) / h;
+    assert_true(jerk <= JERK + JERK_TOLERANCE);
+    peak_jerk = fmax(peak_jerk, jerk);
+    peak_a = fmax(peak_a, fabs(l.acceleration));
+    peak_v = fmax(peak_v, fabs(l.velocity));
+    last_a = l.acceleration;
+  }
+  print_message("targets jumping anywhere: |v| %.4f, |a| %.4f, jerk %.4f m/s^3 (limit %.0f)\n",
+                peak_v, peak_a, peak_jerk, JERK);
+  assert_true(peak_v > 0.99 * V);   /* it did act hard */
+  assert_int_equal(seen & SHIPSIM_LIMITER_STROKE, SHIPSIM_LIMITER_STROKE);
+}
+
+static void jerk_limiter_passes_a_feasible_target_unchanged(void **state)
+{
+  (void)state;
+  const double h = 0.005;
+  shipsim_motion_limiter l;
+  jerk_limiter_at(&l, h);
+  for (int k = 1; k <= 4000; k++) {
+    double t = k * h, target = 1.11 + 0.1 * sin(0.6 * t) * (1.0 - exp(-t));
+    assert_int_equal(shipsim_motion_limiter_step(&l, target), 0);
+    assert_near(l.position, target, 1e-12);
+  }
+}
+
+static void jerk_limiter_steps_with_bounded_jerk_and_no_overshoot(void **state)
+{
+  (void)state;
+  /* the step of limiter_recovers_without_overshoot, at both rates: the old limiter
+   * reversed its acceleration from +a_max to -a_max in one step, a jerk of 2 a_max / h
+   * (3 200 m/s^3 at 200 Hz) */
+  for (int r = 0; r < 2; r++) {
+    const double h = r == 0 ? 0.005 : 0.002;
+    shipsim_motion_limiter l;
+    jerk_limiter_at(&l, h);
+    double last_a = 0.0, peak_jerk = 0.0, peak_v = 0.0;
+    for (int k = 0; k < (int)(2.0 / h); k++) {
+      shipsim_motion_limiter_step(&l, 1.25);
+      assert_true(l.position <= 1.25 + 1e-9);
+      peak_jerk = fmax(peak_jerk, fabs(l.acceleration - last_a) / h);
+      peak_v = fmax(peak_v, l.velocity);
+      last_a = l.acceleration;
+    }
+    print_message("step at %.0f Hz: peak |v| %.3f m/s, jerk %.3f m/s^3\n", 1.0 / h, peak_v,
+                  peak_jerk);
+    assert_true(peak_v > 0.49); /* at full speed, so the limits shaped it */
+    assert_true(peak_jerk <= JERK + JERK_TOLERANCE);
+    assert_near(l.position, 1.25, 1e-9);
+    assert_near(l.velocity, 0.0, 1e-9);
+  }
+}
+
 static void ramp_is_a_minimum_jerk_quintic(void **state)
 {
   (void)state;
@@ -220,6 +302,9 @@ int main(void)
       cmocka_unit_test(limiter_never_breaks_its_limits),
       cmocka_unit_test(limiter_passes_a_feasible_target_unchanged),
       cmocka_unit_test(limiter_recovers_without_overshoot),
+      cmocka_unit_test(jerk_limiter_never_breaks_its_limits),
+      cmocka_unit_test(jerk_limiter_passes_a_feasible_target_unchanged),
+      cmocka_unit_test(jerk_limiter_steps_with_bounded_jerk_and_no_overshoot),
       cmocka_unit_test(ramp_is_a_minimum_jerk_quintic),
       cmocka_unit_test(ramp_reverses_with_continuous_velocity),
   };
