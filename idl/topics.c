@@ -10,11 +10,16 @@
  *  - A transient-local writer keeps for late joiners what its durability-service history
  *    says (Cyclone's default: keep-last 1), so the event log sets it to its own depth.
  *  - Resource limits bound what one misbehaving peer can make the server hold: at most
- *    SHIPSIM_MAX_INSTANCES instances (e.g. station ids) per command reader.
+ *    SHIPSIM_MAX_INSTANCES instances (station ids) per command reader. The bound is far
+ *    above any session on purpose: a reliable reader at its instance limit rejects the
+ *    samples of every new key, the heartbeats of a station that joins included, so a
+ *    process that kept 600 invented ids alive locked every new console out with a limit
+ *    of 256 (measured). The session bounds stations itself (64, 16 per participant);
+ *    what is left is memory, about 200 bytes per key per reader.
  */
 #include "shipsim/topics.h"
 
-#define SHIPSIM_MAX_INSTANCES 256
+#define SHIPSIM_MAX_INSTANCES 65536
 #define SHIPSIM_EVENT_DEPTH 64
 #define SHIPSIM_ACTION_DEPTH 16
 

@@ -61,11 +61,17 @@ typedef struct shipsim_event {
 } shipsim_event;
 
 /* A station the session has heard from. */
+/* One process (a DDS participant) may run several stations (a script runner runs up to
+ * 9), but not fill the session's table: beyond this many live ones it is refused. */
+#define SHIPSIM_STATIONS_PER_PARTICIPANT 16
+
 typedef struct shipsim_station {
   char station_id[64];
   char role[32];
   char vessel_id[64];
   char origin[96];          /* who sent it (host:pid or a transport identity) */
+  char participant[32];     /* the transport's id of the sending process ("" unknown): at
+                               most SHIPSIM_STATIONS_PER_PARTICIPANT live stations each */
   double last_heard_wall;   /* s, the caller's monotonic clock */
   int64_t last_heard_sim_ns;
   bool lockstep;

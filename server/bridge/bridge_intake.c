@@ -91,6 +91,8 @@ static void on_heartbeat(shipsim_bridge *b, const void *sample, const dds_sample
   bool known = shipsim__bridge_writer_participant(b, b->heartbeat_reader, info->publication_handle,
                                                   guid);
   origin_of(hb, guid, st.origin, sizeof st.origin);
+  if (known)
+    shipsim__bridge_format_participant(guid, st.participant);
   st.lockstep = hb->lockstep;
   if (strlen(text(hb->station_id)) >= sizeof st.station_id) {
     shipsim_refusal why;

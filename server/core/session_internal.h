@@ -9,6 +9,8 @@
 #include "shipsim/sensors.h"
 
 #define SESSION_MAX_STATIONS 64
+#define SESSION_STRANGER_EVENTS 16           /* per window, see shipsim__session_refused */
+#define SESSION_STRANGER_WINDOW_NS 1000000000LL
 #define SESSION_MAX_FAULTS 32
 #define SESSION_EVENT_QUEUE 256
 #define SESSION_TIMELINE_STATION "timeline"
@@ -55,6 +57,10 @@ struct shipsim_session {
   unsigned event_count;
 
   shipsim_session_counters counters;
+  /* refusal events for stations the session does not know (session_stations.c) */
+  int64_t stranger_window_ns;
+  unsigned stranger_events;
+  uint64_t stranger_quiet;
 
   shipsim_fault faults[SESSION_MAX_FAULTS];   /* active faults (faults.c) */
   unsigned fault_count;

@@ -72,6 +72,30 @@ void shipsim__session_refused(shipsim_session *s, const char *vessel_id, const c
   s->counters.commands_refused++;
   if (why->code > SHIPSIM_REFUSAL_NONE && why->code < SHIPSIM_REFUSAL_COUNT)
     s->counters.refused_by_code[why->code]++;
+  /* A process inventing station ids (hundreds of keys) must not wash the event log that
+   * every console reads: refusals of stations the session does not know are announced at
+   * most SESSION_STRANGER_EVENTS per simulated second; the rest are counted in status, and
+   * how many went unannounced is said once the next window opens. */
+  const shipsim_station *known = shipsim_session_find_station(s, station_id);
+  if (known == NULL || !known->alive) {
+    if (s->time_ns - s->stranger_window_ns >= SESSION_STRANGER_WINDOW_NS ||
+        s->time_ns < s->stranger_window_ns) {
+      if (s->stranger_quiet > 0)
+        shipsim__session_event(s, SHIPSIM_SEVERITY_WARNING, SHIPSIM_EVENT_NOTICE, "", "", 0,
+                               topic, NULL, "refusals_unannounced",
+                               "%llu more refusals of unknown stations were counted in "
+                               "status but not announced",
+                               (unsigned long long)s->stranger_quiet);
+      s->stranger_window_ns = s->time_ns;
+      s->stranger_events = 0;
+      s->stranger_quiet = 0;
+    }
+    if (s->stranger_events >= SESSION_STRANGER_EVENTS) {
+      s->stranger_quiet++;
+      return;
+    }
+    s->stranger_events++;
+  }
   shipsim__session_event(s, SHIPSIM_SEVERITY_WARNING, SHIPSIM_EVENT_REFUSED, vessel_id,
                          station_id, command_id, topic, why->field,
                          shipsim_refusal_code_name(why->code), "%s", why->text);
@@ -119,6 +143,18 @@ int shipsim_session_heartbeat(shipsim_session *s, const shipsim_station *station
     goto refused;
   }
   bool joined = st == NULL || !st->alive;
+  if (joined && station->participant[0] != '\0') {
+    unsigned same = 0;
+    for (unsigned i = 0; i < s->station_count; i++)
+      same += s->stations[i].alive &&
+              strcmp(s->stations[i].participant, station->participant) == 0;
+    if (same >= SHIPSIM_STATIONS_PER_PARTICIPANT) {
+      shipsim_refuse(r, SHIPSIM_REFUSAL_RATE_LIMITED, "station_id",
+                     "participant %.31s already runs %d live stations", station->participant,
+                     SHIPSIM_STATIONS_PER_PARTICIPANT);
+      goto refused;
+    }
+  }
   if (st == NULL) {
     if (s->station_count == SESSION_MAX_STATIONS) {
       /* Reuse the slot of a station that has gone, if any. */

@@ -4,6 +4,7 @@
  * --rate Hz for --seconds, then reads what the server says about it.
  *
  *   flood_probe --domain N [--rate 10000] [--seconds 3] [--check]
+ *   flood_probe --domain N --keys K [--seconds 3] [--check]
  *
  * It prints what it sent and, from the server's SimulationStatus before and after, how
  * far the clock went against the wall clock, the refusal counters, the worst tick
@@ -12,6 +13,12 @@
  * ticking (simulated time >= 0.8 x wall time, a realtime server), rate_limited refusals
  * grew, and the rudder order is as it was. For tests/integration (station_cli.sh flood)
  * and bench/flood_lateness.sh.
+ *
+ * With --keys K it floods keys instead of samples: once a second it writes a heartbeat
+ * and a HelmCommand under each of K invented station ids ("junk-0" ...) from its one
+ * participant, keeping them all alive for --seconds. --check then asks: the clock kept
+ * ticking and the refusals of the invented ids were counted (station_cli.sh flood checks
+ * meanwhile that a real console can still join and be obeyed, so the rudder may move).
  */
 #include <math.h>
 #include <stdio.h>
@@ -27,6 +34,7 @@
 #include "shipsim/topics.h"
 
 #define BATCH_PERIOD_S 0.001
+#define STATIONS_PER_PARTICIPANT 16   /* the server admits as many per process (shipsim/session.h) */
 
 static const char *program = "flood_probe";
 
@@ -90,6 +98,47 @@ static bool rudder_order(dds_entity_t reader, const char *vessel, double *out)
   return false;
 }
 
+/* Once a second, a heartbeat and a HelmCommand under each of `keys` invented station ids,
+ * for `seconds`; the probe's own heartbeat in between. Returns the samples written. */
+static unsigned long long flood_keys(probe_station *probe, const shipsim_HelmCommand *model,
+                                     unsigned keys, double seconds)
+{
+  dds_entity_t heartbeat_writer =
+      shipsim_writer_create(probe->participant, &shipsim_topic_station_heartbeat);
+  if (heartbeat_writer < 0)
+    return 0;
+  unsigned long long sent = 0;
+  const double start = shipsim_client_now();
+  double next_round = start;
+  char id[32], host[] = "flood_probe", role[] = "helm";
+  while (shipsim_client_now() - start < seconds) {
+    if (shipsim_client_now() >= next_round) {
+      for (unsigned k = 0; k < keys; k++) {
+        snprintf(id, sizeof id, "junk-%u", k);
+        shipsim_StationHeartbeat hb;
+        memset(&hb, 0, sizeof hb);
+        hb.schema_version = shipsim_SCHEMA_VERSION;
+        hb.station_id = id;
+        hb.role = role;
+        hb.vessel_id = model->vessel_id;
+        hb.host = host;
+        hb.pid = 1;
+        hb.beat = (unsigned long long)(next_round - start) + 1;
+        dds_write(heartbeat_writer, &hb);
+        shipsim_HelmCommand c = *model;
+        c.station_id = id;
+        c.command_id = hb.beat;
+        dds_write(probe->helm_writer, &c);
+        sent += 2;
+      }
+      next_round += 1.0;
+    }
+    shipsim_station_link_heartbeat(probe->link, 0, false);
+    shipsim_client_sleep(0.01);
+  }
+  return sent;
+}
+
 int main(int argc, char **argv)
 {
   shipsim_common_options common;
@@ -98,6 +147,7 @@ int main(int argc, char **argv)
   common.station_id = "flooder";
   double rate = 10000.0, seconds = 3.0;
   bool check = false;
+  unsigned keys = 0;
   for (int i = 1; i < argc; i++) {
     if (shipsim_common_option(&common, program, argc, argv, &i))
       continue;
@@ -109,8 +159,13 @@ int main(int argc, char **argv)
                                      shipsim_option_value(program, argc, argv, &i), 0.1, 3600.0);
     else if (strcmp(argv[i], "--check") == 0)
       check = true;
+    else if (strcmp(argv[i], "--keys") == 0)
+      keys = (unsigned)shipsim_parse_double(program, "--keys",
+                                            shipsim_option_value(program, argc, argv, &i), 1,
+                                            100000);
     else {
-      fprintf(stderr, "usage: %s --domain N [--rate HZ] [--seconds S] [--check]\n", program);
+      fprintf(stderr, "usage: %s --domain N [--rate HZ | --keys K] [--seconds S] [--check]\n",
+              program);
       return SHIPSIM_EXIT_USAGE;
     }
   }
@@ -134,7 +189,11 @@ int main(int argc, char **argv)
   unsigned long long sent = 0;
   const double start = shipsim_client_now();
   double next = start;
-  while (shipsim_client_now() - start < seconds) {
+  if (keys > 0) {
+    sent = flood_keys(&probe, &c, keys, seconds);
+    rate = (double)keys / seconds;   /* for the "it really flooded" check below */
+  }
+  while (keys == 0 && shipsim_client_now() - start < seconds) {
     /* every millisecond, the writes that are due: rate x elapsed in all */
     const unsigned long long due = (unsigned long long)((shipsim_client_now() - start) * rate);
     while (sent < due) {
@@ -155,8 +214,12 @@ int main(int argc, char **argv)
     return SHIPSIM_EXIT_FAILURE;
   }
   const double sim = after.sim - before.sim, wall = after.wall - before.wall;
-  printf("flood: %llu HelmCommand in %.2f s from one station (%.0f Hz)\n", sent, flood_wall,
-         (double)sent / flood_wall);
+  if (keys > 0)
+    printf("flood: %llu heartbeats and HelmCommands under %u station ids in %.2f s from one "
+           "participant\n", sent, keys, flood_wall);
+  else
+    printf("flood: %llu HelmCommand in %.2f s from one station (%.0f Hz)\n", sent, flood_wall,
+           (double)sent / flood_wall);
   printf("server: %.2f s simulated in %.2f s of its wall time (ratio %.3f)\n", sim, wall,
          wall > 0.0 ? sim / wall : 0.0);
   printf("server: refusals +%llu (rate_limited +%llu, no_authority +%llu), overruns %llu -> %llu, "
@@ -178,11 +241,16 @@ int main(int argc, char **argv)
     printf("FAIL: the clock did not keep ticking (%.2f s simulated in %.2f s)\n", sim, wall);
     ok = false;
   }
-  if (after.rate_limited <= before.rate_limited) {
+  if (keys == 0 && after.rate_limited <= before.rate_limited) {
     printf("FAIL: no rate_limited refusals counted\n");
     ok = false;
   }
-  if (order_after != order_before) {
+  if (keys > 0 && after.refused - before.refused < keys - STATIONS_PER_PARTICIPANT) {
+    printf("FAIL: %llu refusals counted for %u invented station ids\n",
+           after.refused - before.refused, keys);
+    ok = false;
+  }
+  if (keys == 0 && order_after != order_before) {
     printf("FAIL: the flood moved the rudder order\n");
     ok = false;
   }

@@ -14,7 +14,9 @@
 #   station_cli.sh flood      BUILD DOMAIN  a station without control writes HelmCommand at
 #                                           10 kHz for 3 s (tests/flood_probe): the clock
 #                                           keeps ticking, rate_limited refusals grow, the
-#                                           rudder order does not move
+#                                           rudder order does not move; then 600
+#                                           invented station ids kept alive while a
+#                                           real helm joins and is obeyed
 #
 # BUILD is the build directory. Exit status 0 = the test passed.
 set -u
@@ -241,6 +243,17 @@ flood_tests() {
     run 0 "$work/out" "$build/tests/flood_probe" --domain "$domain" --rate 10000 --seconds 3 --check
   check "the server still takes a good order afterwards" \
     run 0 "$work/out" "$bin/shipsim-helm" --domain "$domain" --rudder-deg 4
+  # A process that keeps 600 invented station ids alive (heartbeats and commands, renewed
+  # every second): the clock ticks on, the refusals are counted, and a real console that
+  # joins meanwhile is taken in and obeyed (a reader instance limit once locked it out).
+  "$build/tests/flood_probe" --domain "$domain" --keys 600 --seconds 8 --check \
+    >"$work/keys" 2>&1 &
+  local keys_pid=$!
+  sleep 3
+  check "a console joins while 600 invented station ids are kept alive" \
+    run 0 "$work/out" "$bin/shipsim-helm" --domain "$domain" --rudder-deg 6
+  check "... and the flood of keys leaves the clock and the ship alone" wait "$keys_pid"
+  cat "$work/keys"
 }
 
 case "$mode" in

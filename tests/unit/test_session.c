@@ -3,7 +3,9 @@
  *   - every kind of bad command is refused with its own code and field, counted, answered
  *     with a REFUSED event, and changes nothing;
  *   - a good command is applied and acknowledged;
- *   - stations: join notice, impersonation refused, silence expires them;
+ *   - stations: join notice, impersonation refused, silence expires them; one process may
+ *     not fill the table (16 live stations per participant); refusals of unknown stations
+ *     are counted but announced at most 16 per simulated second;
  *   - determinism: same scenario + same commands => bit-identical state; different
  *     commands => different state.
  */
@@ -231,6 +233,72 @@ static void test_stations(void **state)
   expect_refused(f, &o, SHIPSIM_REFUSAL_UNKNOWN_STATION, "station_id");
 }
 
+/* A process inventing station ids: 16 are taken in, the rest refused (rate_limited), and
+ * another process can still join. */
+static void test_stations_per_participant(void **state)
+{
+  fixture *f = *state;
+  shipsim_station st;
+  shipsim_refusal why;
+  unsigned accepted = 0;
+  for (unsigned k = 0; k < 40; k++) {
+    memset(&st, 0, sizeof st);
+    snprintf(st.station_id, sizeof st.station_id, "junk-%u", k);
+    snprintf(st.role, sizeof st.role, "helm");
+    snprintf(st.origin, sizeof st.origin, "x:1/0110aaaa");
+    snprintf(st.participant, sizeof st.participant, "0110aaaa");
+    if (shipsim_session_heartbeat(f->session, &st, 1.0, &why) == SHIPSIM_OK)
+      accepted++;
+    else
+      assert_int_equal(why.code, SHIPSIM_REFUSAL_RATE_LIMITED);
+  }
+  assert_int_equal(accepted, SHIPSIM_STATIONS_PER_PARTICIPANT);
+  memset(&st, 0, sizeof st);
+  snprintf(st.station_id, sizeof st.station_id, "helm-2");
+  snprintf(st.role, sizeof st.role, "helm");
+  snprintf(st.origin, sizeof st.origin, "y:2/0110bbbb");
+  snprintf(st.participant, sizeof st.participant, "0110bbbb");
+  assert_int_equal(shipsim_session_heartbeat(f->session, &st, 1.0, &why), SHIPSIM_OK);
+}
+
+/* 300 commands from unknown stations in one tick: all counted, 16 announced; the next
+ * simulated second says how many went unannounced. */
+static void test_unknown_station_refusals_announced_sparingly(void **state)
+{
+  fixture *f = *state;
+  shipsim_session_counters before, after;
+  shipsim_session_counters_get(f->session, &before);
+  char id[32];
+  for (unsigned k = 0; k < 300; k++) {
+    snprintf(id, sizeof id, "ghost-%u", k);
+    shipsim_helm_order o = rudder_order(1.0 * SHIPSIM_DEG);
+    o.station_id = id;
+    assert_int_equal(shipsim_session_apply_helm(f->session, &o, "HelmCommand", NULL), SHIPSIM_E_REFUSED);
+  }
+  shipsim_session_counters_get(f->session, &after);
+  assert_int_equal(after.refused_by_code[SHIPSIM_REFUSAL_UNKNOWN_STATION] -
+                       before.refused_by_code[SHIPSIM_REFUSAL_UNKNOWN_STATION],
+                   300);
+  unsigned refused = 0;
+  shipsim_event e;
+  while (shipsim_session_pop_event(f->session, &e))
+    refused += e.kind == SHIPSIM_EVENT_REFUSED;
+  assert_int_equal(refused, 16);
+  for (int k = 0; k < 60; k++)   /* 1.2 s at 50 Hz */
+    assert_int_equal(shipsim_session_step(f->session), SHIPSIM_OK);
+  shipsim_helm_order o = rudder_order(1.0 * SHIPSIM_DEG);
+  o.station_id = "ghost-x";
+  assert_int_equal(shipsim_session_apply_helm(f->session, &o, "HelmCommand", NULL), SHIPSIM_E_REFUSED);
+  bool summary = false;
+  refused = 0;
+  while (shipsim_session_pop_event(f->session, &e)) {
+    summary |= strcmp(e.code, "refusals_unannounced") == 0 && strstr(e.text, "284") != NULL;
+    refused += e.kind == SHIPSIM_EVENT_REFUSED;
+  }
+  assert_true(summary);
+  assert_int_equal(refused, 1);
+}
+
 /* Run 200 s with a rudder order at 20 s; return the final state. */
 static void scripted_run(double rudder_deg, shipsim_vessel_state *out)
 {
@@ -289,6 +357,9 @@ int main(void)
       cmocka_unit_test_setup_teardown(test_good_command_applied, setup, teardown),
       cmocka_unit_test_setup_teardown(test_thruster_command_validation, setup, teardown),
       cmocka_unit_test_setup_teardown(test_stations, setup, teardown),
+      cmocka_unit_test_setup_teardown(test_stations_per_participant, setup, teardown),
+      cmocka_unit_test_setup_teardown(test_unknown_station_refusals_announced_sparingly, setup,
+                                      teardown),
       cmocka_unit_test(test_determinism),
       cmocka_unit_test_setup_teardown(test_reset_returns_to_start, setup, teardown),
   };
