@@ -216,12 +216,14 @@ void shipsim_dp_status_json(const shipsim_dp_console *c, char *buffer, size_t si
   } while (0)
   ADD("{\"time\": %.2f, \"mode\": \"%s\", \"north\": %.3f, \"east\": %.3f, \"heading_deg\": %.3f, "
       "\"setpoint\": [%.3f, %.3f, %.3f], \"deviation_m\": %.3f, \"heading_deviation_deg\": %.3f, "
-      "\"tau\": [%.0f, %.0f, %.0f], \"saturated\": %s, \"thrusters\": [",
+      "\"tau\": [%.0f, %.0f, %.0f], \"saturated\": %s, \"capacity_saturated\": %s, "
+      "\"thrusters\": [",
       c->time, shipsim_dp_mode_name(c->mode), c->observer.eta[0], c->observer.eta[1],
       fmod(c->observer.eta[2] / SHIPSIM_DEG + 360.0, 360.0), c->reference.target[0],
       c->reference.target[1], fmod(c->reference.target[2] / SHIPSIM_DEG + 360.0, 360.0), distance,
       heading / SHIPSIM_DEG, c->tau[0], c->tau[1], c->tau[2],
-      c->allocation.saturated ? "true" : "false");
+      c->allocation.saturated ? "true" : "false",
+      c->allocation.capacity_saturated ? "true" : "false");
   for (unsigned j = 0; j < c->model.thruster_count; j++)
     ADD("%s{\"thrust\": %.0f, \"rpm\": %.1f, \"azimuth_deg\": %.1f, \"in_use\": %s}",
         j > 0 ? ", " : "", c->allocation.thrust[j], c->allocation.rpm[j],

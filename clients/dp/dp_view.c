@@ -115,7 +115,9 @@ void shipsim_dp_view_draw(const shipsim_dp_console *c, const shipsim_dp_view_inf
            c->tau[2] / 1e3);
   mvprintw(r++, x, "tau given   %8.0f kN %8.0f kN %9.0f kNm%s", c->allocation.achieved[0] / 1e3,
            c->allocation.achieved[1] / 1e3, c->allocation.achieved[2] / 1e3,
-           c->allocation.saturated ? "  SATURATED" : "");
+           c->allocation.capacity_saturated ? "  SATURATED"
+           : c->allocation.saturated        ? "  (azimuths turning)"
+                                            : "");
   r++;
   mvprintw(r++, x, "thrusters       demand (=) / actual (#)        azimuth");
   for (unsigned j = 0; j < c->model.thruster_count; j++) {

@@ -3,9 +3,10 @@
  * vessel motion sources, and a loop that runs the driver on a source while keeping
  * the statistics the tests assert on.
  *
- * Sources. A test takes its vessel motion from a motion_source, so the violent-sea test
- * can switch from the synthetic sea of today to a server scenario with real waves
- * (VIOLENT_SEA_SCENARIO in test_motion_driver.c) without changing anything else:
+ * Sources. A test takes its vessel motion from a motion_source: the violent-sea test runs
+ * the core on the violent_beam_sea scenario (VIOLENT_SEA_SCENARIO in test_motion_driver.c;
+ * NULL switches it back to the synthetic sea), the ramp, loss-of-state and derating tests
+ * the synthetic sea:
  *
  *   synthetic beam sea   a superposition of sinusoids of the magnitudes and periods an
  *                        S-175-sized ship has in Hs 8 m beam seas (Tp about 12 s); the
