@@ -6,7 +6,8 @@
  * is "propulsor:p". A request names one group or a set ("propulsors", "all"); it is
  * checked for every group of the set before any holder changes, so it is applied whole
  * or not at all. Every change of a holder stamps the time, grows the generation number
- * and is announced with a NOTICE "control"; a holder lost with its station raises an
+ * and is announced with a NOTICE "control"; a change of the steering holder lets go of a
+ * held non-follow-up tiller (the rudder stops where it is); a holder lost with its station raises an
  * ALARM "control_lost" that is cleared when somebody takes the group again.
  */
 #include <stdarg.h>
@@ -170,6 +171,8 @@ static void set_holder(shipsim_session *s, unsigned vessel, unsigned slot, const
   snprintf(a->holder[slot], sizeof a->holder[slot], "%s", station);
   a->since_ns[slot] = s->time_ns;
   s->authority_generation++;
+  if (slot == STEERING_SLOT) /* nobody is holding the old holder's tiller any more */
+    shipsim__steering_let_go(s, vessel);
   const char *vessel_id = shipsim_session_vessel_id(s, vessel);
   shipsim__session_event(s, SHIPSIM_SEVERITY_INFO, SHIPSIM_EVENT_NOTICE, vessel_id, station,
                          0, NULL, group, "control", "%s of %s: %s -> %s (%s)", group, vessel_id,

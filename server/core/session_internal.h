@@ -100,6 +100,8 @@ void shipsim__steering_apply(shipsim_session *s, unsigned vessel, const shipsim_
                              char *text, size_t size);
 void shipsim__steering_tick(shipsim_session *s, unsigned vessel, double dt);
 void shipsim__steering_reset(shipsim_session *s, unsigned vessel);
+/* A held non-follow-up tiller is let go (0): the rudder stops where it is. */
+void shipsim__steering_let_go(shipsim_session *s, unsigned vessel);
 
 /* Faults (faults.c): act on the actuators once per tick before the vessel steps; a reset
  * clears them all. */

@@ -9,6 +9,12 @@
  *   AUTOPILOT      the heading autopilot (shipsim/autopilot.h) gives the rudder order each
  *                  tick, for the ordered heading within the rate-of-turn and rudder limits.
  *
+ * A held tiller is let go (shipsim__steering_let_go, 0: the rudder stops where it is)
+ * whenever the holder of the vessel's steering group changes or is cleared (authority.c:
+ * the station leaves or is lost, releases, is revoked, overridden or replaced by a grant),
+ * so a station that goes does not leave the rudder running to the stops; a reset or a new
+ * scenario starts in follow-up with the tiller at 0.
+ *
  * Switching is bumpless: into NON_FOLLOW_UP the order becomes the rudder's angle; into
  * AUTOPILOT the controller starts from the order in force and the ship's present rate of
  * turn; a new heading or limit while engaged carries on the turn in progress. Out of
@@ -135,6 +141,20 @@ void shipsim__steering_tick(shipsim_session *s, unsigned vessel, double dt)
   const double order = shipsim_autopilot_step(&steering->autopilot, c, &in, dt);
   for (unsigned r = 0; r < st.actuators.rudder_count; r++)
     shipsim_vessel_set_rudder_order(v, r, order);
+}
+
+void shipsim__steering_let_go(shipsim_session *s, unsigned vessel)
+{
+  session_steering *steering = &s->steering[vessel];
+  if (steering->mode != SHIPSIM_STEERING_NON_FOLLOW_UP || steering->nfu_tiller == 0)
+    return;
+  /* As a tiller that is let go on a bridge: the rudder stops where it is. */
+  steering->nfu_tiller = 0;
+  shipsim_vessel *v = s->vessels[vessel];
+  shipsim_vessel_state st;
+  shipsim_vessel_get_state(v, &st);
+  for (unsigned r = 0; r < st.actuators.rudder_count; r++)
+    shipsim_vessel_set_rudder_order(v, r, st.actuators.rudders[r].angle);
 }
 
 void shipsim__steering_reset(shipsim_session *s, unsigned vessel)
