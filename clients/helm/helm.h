@@ -90,6 +90,11 @@ typedef struct helm_world {
   char alarm[HELM_MAX_ALARMS][160];
   unsigned log_count;            /* the latest events, newest first */
   char log[HELM_LOG_LINES][160];
+  /* Grows by one at the first VesselState that arrives after news that the orders in
+   * force may have changed behind this console's back: the server refused one of its
+   * commands, reset the session, loaded a scenario, or the timeline gave an order. A
+   * console re-takes its orders from that state, also for the groups it holds. */
+  unsigned resync;
 } helm_world;
 
 /* ---- what this console orders (helm_orders.c) ----------------------------------------- */

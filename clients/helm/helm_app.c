@@ -13,12 +13,14 @@
 void helm_app_mirror(helm_app *app)
 {
   const char *me = helm_link_station(app->link);
-  if (!helm_holds(&app->world, me, "steering"))
+  const bool resync = app->world.resync != app->resync;
+  app->resync = app->world.resync;
+  if (resync || !helm_holds(&app->world, me, "steering"))
     helm_orders_mirror_steering(&app->orders, &app->world.state);
   for (unsigned p = 0; p < app->world.state.propulsor_count; p++) {
     char group[32];
     snprintf(group, sizeof group, "propulsor:%u", p);
-    if (!helm_holds(&app->world, me, group) || !app->orders.engine_known[p])
+    if (resync || !helm_holds(&app->world, me, group) || !app->orders.engine_known[p])
       helm_orders_mirror_engine(&app->orders, p, &app->world.vessel, &app->world.state);
   }
 }
@@ -204,11 +206,17 @@ int helm_app_line(helm_app *app, const char *line, char *text, size_t size)
     break;
   }
   helm_app_mirror(app);
+  helm_orders next = app->orders;
   helm_command command;
-  if (helm_orders_apply(&app->orders, &a, &app->world.vessel, &app->world.state, &command,
-                        error, sizeof error) < 0) {
+  if (helm_orders_apply(&next, &a, &app->world.vessel, &app->world.state, &command, error,
+                        sizeof error) < 0) {
     snprintf(text, size, "error: %s", error);
     return 1;
   }
-  return helm_app_command(app, &command, text, size);
+  /* The orders change only when the server has taken them: a refused (or unanswered)
+   * order leaves them as they are in force, so it cannot stick and spoil the next. */
+  const int rc = helm_app_command(app, &command, text, size);
+  if (rc == 0)
+    app->orders = next;
+  return rc;
 }

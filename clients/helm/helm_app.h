@@ -30,10 +30,13 @@ typedef struct helm_app {
   helm_orders orders;
   char taken[HELM_MAX_GROUPS][32];   /* groups this process asked for and got */
   unsigned taken_count;
+  unsigned resync;                   /* world.resync when the orders were last re-taken */
   char line[256];
 } helm_app;
 
-/* Mirror what is in force for every group this station does not hold (bumpless). */
+/* Mirror what is in force for every group this station does not hold (bumpless); and,
+ * for the groups it holds too, when world.resync says the orders in force changed behind
+ * its back (a refusal, a reset, a scenario load, a timeline order). */
 void helm_app_mirror(helm_app *app);
 
 /* Poll until a VesselState of the vessel has arrived (up to the --wait time). */

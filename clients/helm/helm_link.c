@@ -29,6 +29,7 @@ struct helm_link {
   stored_answer answers[ANSWERS];
   unsigned next_answer;
   int64_t last_sim_ns;
+  bool resync_wanted;      /* news came; the next VesselState counts as world->resync */
 };
 
 static void copy(char *dst, size_t size, const char *src)
@@ -189,6 +190,10 @@ static void take_state(helm_link *l, helm_world *w)
   while (dds_take(l->state_reader, samples, &info, 1, 1) > 0) {
     if (info.valid_data && strcmp(st.vessel_id, l->vessel_id) == 0) {
       fill_state(w, &st);
+      if (l->resync_wanted) { /* taken in a later poll than the news (events come last) */
+        w->resync++;
+        l->resync_wanted = false;
+      }
       w->silent = false;
       l->last_sim_ns = st.sim_time_ns;
     }
@@ -298,6 +303,13 @@ static void on_event(const shipsim_Event *e, void *context)
     copy(a->answer.field, sizeof a->answer.field, e->field);
     copy(a->answer.text, sizeof a->answer.text, e->text);
   }
+  /* the orders in force may have changed behind this console's back */
+  const bool for_vessel = e->vessel_id[0] == '\0' || strcmp(e->vessel_id, l->vessel_id) == 0;
+  if ((mine && e->command_id != 0 && e->kind == shipsim_EVENT_REFUSED) ||
+      (e->kind == shipsim_EVENT_NOTICE &&
+       (strcmp(e->code, "reset") == 0 || strcmp(e->code, "scenario_loaded") == 0)) ||
+      (for_vessel && e->kind == shipsim_EVENT_ACK && strcmp(e->station_id, "timeline") == 0))
+    l->resync_wanted = true;
   /* the log: what concerns this vessel or this station */
   if (!mine && e->vessel_id[0] != '\0' && strcmp(e->vessel_id, l->vessel_id) != 0)
     return;

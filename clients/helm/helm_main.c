@@ -179,6 +179,7 @@ static int one_shot(helm_app *app)
     return SHIPSIM_EXIT_FAILURE;
   }
   helm_app_mirror(app);
+  const helm_orders before = app->orders;
   for (unsigned k = 0; k < app->options.order_count; k++) {
     if (helm_orders_apply(&app->orders, &app->options.orders[k], &app->world.vessel,
                           &app->world.state, &part, error, sizeof error) < 0) {
@@ -197,6 +198,8 @@ static int one_shot(helm_app *app)
   char text[400];
   int status = helm_app_command(app, &command, text, sizeof text);
   printf("%s\n", text);
+  if (status != 0)
+    app->orders = before; /* refused: what is in force is what was */
   helm_app_release_all(app);
   return status;
 }

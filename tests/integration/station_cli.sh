@@ -114,6 +114,25 @@ helm_tests() {
   check "... and says why" has "$o" "error: unknown order 'steer'"
   check "... a refusal is answered too" has "$o" "refused #3 out_of_range rudder_order"
 
+  # a refused autopilot limit does not stick in the helm and spoil the next orders
+  printf 'take steering\nmode ap\nrot-limit 400\nrudder-limit 20\nheading 80\nquit\n' >"$work/lines"
+  check "a refused limit: exit 1" run 1 "$o" "$h" --domain "$domain" --stdin --station limits <"$work/lines"
+  check "... the limit beyond 5 deg/s is refused" has "$o" "refused #3 out_of_range rot_limit"
+  check "... the next limit is applied" has "$o" "rudder limit 20.0 deg"
+  check "... and so is the next heading" has "$o" "ok #5 applied: autopilot heading 80.0 deg"
+  check "... only the one refusal" test "$(grep -c refused "$o")" -eq 1
+
+  # the instructor resets the session: the line session re-takes its orders (follow-up
+  # again, not its old autopilot), also for steering that it holds
+  (sleep 2.5; "$bin/shipsim-instructor" --domain "$domain" reset >/dev/null 2>&1) &
+  local resetter=$!
+  printf 'take steering\nheading 80\nwait 4\nrot-limit 20\nstatus\nquit\n' >"$work/lines"
+  check "after a reset: exit 1" run 1 "$o" "$h" --domain "$domain" --stdin --station reset-lines <"$work/lines"
+  wait "$resetter"
+  check "... the helm knows the autopilot is off" \
+    has "$o" "error: the autopilot's limits are set in autopilot mode (a)"
+  check "... and its status says follow-up" has "$o" "mode=fu"
+
   # the server goes silent (stopped) and comes back: the console says so, keeps its
   # orders and goes on without a restart
   {
@@ -157,6 +176,30 @@ helm_tests() {
   printf 'status\nquit\n' >"$work/lines"
   run 0 "$o" "$h" --domain "$domain" --stdin <"$work/lines" >/dev/null
   check "its keys ordered 1 + 1 + 5 deg more than the 3 in force" has "$o" "rudder=+10.00/"
+
+  # bumpless after a reset: the console holding steering orders 0 + 2 deg, the instructor
+  # resets (the rudder order goes back to the scenario's 0), one key press is 1 deg, not 3
+  run 0 "$o" "$h" --domain "$domain" --rudder-deg 0 >/dev/null
+  {
+    sleep 2.5
+    printf 'c'
+    sleep 1
+    printf '\033OC'
+    sleep 0.3
+    printf '\033OC'
+    sleep 1
+    "$bin/shipsim-instructor" --domain "$domain" reset >/dev/null 2>&1
+    sleep 1.5
+    printf '\033OC'
+    sleep 1
+    printf 'q'
+  } | TERM=xterm timeout 30 script -qefc "stty rows 30 cols 110; $h --domain $domain --station tty2" "$work/tty" >/dev/null 2>&1
+  status=$?
+  echo "      console with a reset under script(1) -> $status"
+  check "the console with a reset quits with exit 0" test "$status" -eq 0
+  printf 'status\nquit\n' >"$work/lines"
+  run 0 "$o" "$h" --domain "$domain" --stdin <"$work/lines" >/dev/null
+  check "after the reset one key ordered 1 deg more than the 0 in force" has "$o" "rudder=+1.00/"
 }
 
 # ---- shipsim-instructor ----------------------------------------------------------------
