@@ -120,6 +120,31 @@ int helm_app_command(helm_app *app, const helm_command *command, char *text, siz
   return a.answered && a.applied ? 0 : 1;
 }
 
+int helm_app_let_go(helm_app *app, char *text, size_t size)
+{
+  const helm_orders *o = &app->orders;
+  const helm_actuals *s = &app->world.state;
+  const bool held = (o->mode == HELM_NON_FOLLOW_UP && o->tiller != 0) ||
+                    (s->known && s->mode == HELM_NON_FOLLOW_UP && s->tiller != 0);
+  const bool mine = helm_holds(&app->world, helm_link_station(app->link), "steering") ||
+                    was_taken(app, "steering");
+  if (!held || !mine)
+    return 0;
+  helm_action a;
+  memset(&a, 0, sizeof a);
+  a.kind = HELM_TILLER;
+  a.step = 0;
+  a.propulsor = -1;
+  helm_orders next = app->orders;
+  helm_command command;
+  char error[200];
+  if (helm_orders_apply(&next, &a, &app->world.vessel, s, &command, error, sizeof error) < 0)
+    return 0;
+  if (helm_app_command(app, &command, text, size) == 0)
+    app->orders = next;
+  return 1;
+}
+
 void helm_app_status_line(const helm_app *app, char *text, size_t size)
 {
   const helm_world *w = &app->world;
@@ -174,9 +199,14 @@ int helm_app_line(helm_app *app, const char *line, char *text, size_t size)
   case HELM_STATUS:
     helm_app_status_line(app, text, size);
     return 0;
-  case HELM_QUIT:
-    snprintf(text, size, "ok quit");
+  case HELM_QUIT: {
+    char answer[300];
+    if (helm_app_let_go(app, answer, sizeof answer))
+      snprintf(text, size, "ok quit (let go of the tiller first: %s)", answer);
+    else
+      snprintf(text, size, "ok quit");
     return HELM_LINE_QUIT;
+  }
   case HELM_WAIT: {
     const double end = shipsim_client_now() + a.value;
     while (shipsim_client_now() < end && !*app->stop) {

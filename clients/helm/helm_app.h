@@ -39,6 +39,11 @@ typedef struct helm_app {
  * its back (a refusal, a reset, a scenario load, a timeline order). */
 void helm_app_mirror(helm_app *app);
 
+/* Before leaving: if this station holds steering with a non-follow-up tiller held to
+ * port or starboard, let go of it (tiller 0, the rudder stops where it is) and wait for
+ * the answer. Returns 1 with the answer in text if it sent that, 0 if nothing was held. */
+int helm_app_let_go(helm_app *app, char *text, size_t size);
+
 /* Poll until a VesselState of the vessel has arrived (up to the --wait time). */
 bool helm_app_wait_state(helm_app *app);
 

@@ -200,6 +200,9 @@ static int one_shot(helm_app *app)
   printf("%s\n", text);
   if (status != 0)
     app->orders = before; /* refused: what is in force is what was */
+  /* Nobody holds a tiller once this program has gone: let go of it before leaving. */
+  if (helm_app_let_go(app, text, sizeof text))
+    printf("let go of the tiller: %s\n", text);
   helm_app_release_all(app);
   return status;
 }
@@ -260,6 +263,8 @@ static int line_mode(helm_app *app)
     if (rc > status)
       status = rc;
   }
+  char text[400]; /* the end of the input: nobody holds a tiller once this program has gone */
+  helm_app_let_go(app, text, sizeof text);
   helm_app_release_all(app);
   return status;
 }

@@ -370,6 +370,9 @@ int helm_screen_run(helm_app *app)
     }
   }
   endwin();
-  /* Leaving (the link disposes the heartbeat) gives back whatever this station holds. */
+  /* Nobody holds a tiller once this console has gone: let go of it first. Leaving (the
+   * link disposes the heartbeat) then gives back whatever this station holds. */
+  if (started)
+    helm_app_let_go(app, error, sizeof error);
   return 0;
 }

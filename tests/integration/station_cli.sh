@@ -114,6 +114,15 @@ helm_tests() {
   check "... and says why" has "$o" "error: unknown order 'steer'"
   check "... a refusal is answered too" has "$o" "refused #3 out_of_range rudder_order"
 
+  # leaving lets go of a held non-follow-up tiller first (the rudder stops where it is)
+  printf 'take steering\nmode nfu\ntiller stbd\nwait 0.5\nquit\n' >"$work/lines"
+  check "quit with the tiller held: exit 0" run 0 "$o" "$h" --domain "$domain" --stdin --station nfu <"$work/lines"
+  check "... it lets go of the tiller before it leaves" \
+    has "$o" "ok quit (let go of the tiller first: ok #4 applied: non-follow-up tiller +0)"
+  check "one-shot --tiller stbd: exit 0" run 0 "$o" "$h" --domain "$domain" --tiller stbd
+  check "... lets go of the tiller at the end of the run" \
+    has "$o" "let go of the tiller: ok #3 applied: non-follow-up tiller +0"
+
   # a refused autopilot limit does not stick in the helm and spoil the next orders
   printf 'take steering\nmode ap\nrot-limit 400\nrudder-limit 20\nheading 80\nquit\n' >"$work/lines"
   check "a refused limit: exit 1" run 1 "$o" "$h" --domain "$domain" --stdin --station limits <"$work/lines"
