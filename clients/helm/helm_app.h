@@ -30,11 +30,19 @@ typedef struct helm_app {
   helm_orders orders;
   char taken[HELM_MAX_GROUPS][32];   /* groups this process asked for and got */
   unsigned taken_count;
+  unsigned resync;                   /* world.resync when the orders were last re-taken */
   char line[256];
 } helm_app;
 
-/* Mirror what is in force for every group this station does not hold (bumpless). */
+/* Mirror what is in force for every group this station does not hold (bumpless); and,
+ * for the groups it holds too, when world.resync says the orders in force changed behind
+ * its back (a refusal, a reset, a scenario load, a timeline order). */
 void helm_app_mirror(helm_app *app);
+
+/* Before leaving: if this station holds steering with a non-follow-up tiller held to
+ * port or starboard, let go of it (tiller 0, the rudder stops where it is) and wait for
+ * the answer. Returns 1 with the answer in text if it sent that, 0 if nothing was held. */
+int helm_app_let_go(helm_app *app, char *text, size_t size);
 
 /* Poll until a VesselState of the vessel has arrived (up to the --wait time). */
 bool helm_app_wait_state(helm_app *app);

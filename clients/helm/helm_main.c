@@ -179,6 +179,7 @@ static int one_shot(helm_app *app)
     return SHIPSIM_EXIT_FAILURE;
   }
   helm_app_mirror(app);
+  const helm_orders before = app->orders;
   for (unsigned k = 0; k < app->options.order_count; k++) {
     if (helm_orders_apply(&app->orders, &app->options.orders[k], &app->world.vessel,
                           &app->world.state, &part, error, sizeof error) < 0) {
@@ -197,6 +198,11 @@ static int one_shot(helm_app *app)
   char text[400];
   int status = helm_app_command(app, &command, text, sizeof text);
   printf("%s\n", text);
+  if (status != 0)
+    app->orders = before; /* refused: what is in force is what was */
+  /* Nobody holds a tiller once this program has gone: let go of it before leaving. */
+  if (helm_app_let_go(app, text, sizeof text))
+    printf("let go of the tiller: %s\n", text);
   helm_app_release_all(app);
   return status;
 }
@@ -257,6 +263,8 @@ static int line_mode(helm_app *app)
     if (rc > status)
       status = rc;
   }
+  char text[400]; /* the end of the input: nobody holds a tiller once this program has gone */
+  helm_app_let_go(app, text, sizeof text);
   helm_app_release_all(app);
   return status;
 }
