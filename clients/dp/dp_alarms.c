@@ -27,6 +27,8 @@
  *   mru_lost           no valid MRU reading for sensor_timeout           warning
  *   thruster_failed    a thruster reports failure                        alarm
  *   server_lost        the server's state no longer arrives              alarm
+ *   no_control         an active mode, but another station (or nobody)   alarm
+ *                      holds the thrusters: no orders are given
  * Deviation alarms apply in the modes that hold them (position: auto-position and move;
  * heading: those and auto-heading) and clear at 90 % of their limit (hysteresis).
  */
@@ -42,10 +44,10 @@
 static const char *const names[SHIPSIM_DP_ALARM_COUNT] = {
     "position_warning", "position", "heading_warning", "heading", "saturation",
     "gnss_lost", "gnss_rejected", "gyro_lost", "gyro_rejected", "wind_lost", "mru_lost",
-    "thruster_failed", "server_lost"};
+    "thruster_failed", "server_lost", "no_control"};
 
 static const bool is_alarm[SHIPSIM_DP_ALARM_COUNT] = {
-    false, true, false, true, false, true, false, true, false, false, false, true, true};
+    false, true, false, true, false, true, false, true, false, false, false, true, true, true};
 
 const char *shipsim_dp_alarm_name(shipsim_dp_alarm alarm)
 {
@@ -168,4 +170,6 @@ void shipsim__dp_alarms_update(shipsim_dp_console *c)
   snprintf(text, sizeof text, "%s reports failure", failed ? c->model.thrusters[which].name : "");
   set(c, SHIPSIM_DP_ALARM_THRUSTER_FAILED, failed, text);
   set(c, SHIPSIM_DP_ALARM_SERVER_LOST, c->server_silent, "no vessel state from the server");
+  set(c, SHIPSIM_DP_ALARM_NO_CONTROL, c->mode != SHIPSIM_DP_STANDBY && !c->in_command,
+      "another station or nobody holds the thrusters: no orders given ('control' asks)");
 }

@@ -79,6 +79,7 @@ void shipsim_dp_console_init(shipsim_dp_console *c, const shipsim_dp_model *mode
   c->gnss_time = c->gyro_time = c->mru_time = c->wind_time = -1e9;
   c->started = -1e9;
   c->saturated_since = -1.0;
+  c->in_command = true;
   c->met_since = -1.0;
   c->gnss_last_north = c->gnss_last_east = NAN;
   c->gyro_last_heading = c->gyro_last_rate = NAN;
@@ -227,6 +228,40 @@ void shipsim_dp_console_feedback(shipsim_dp_console *c, unsigned count, const do
 void shipsim_dp_console_server(shipsim_dp_console *c, bool silent)
 {
   c->server_silent = silent;
+}
+
+static void applied_tau(const shipsim_dp_console *c, double tau[3]);
+static void active_dofs(shipsim_dp_mode mode, bool active[3]);
+
+void shipsim_dp_console_command(shipsim_dp_console *c, bool in_command)
+{
+  const bool regained = in_command && !c->in_command;
+  c->in_command = in_command;
+  if (!regained || !c->observer.initialised)
+    return;
+  bool active[3];
+  active_dofs(c->mode, active);
+  if (!active[0] && !active[2])
+    return;
+  /* as on reacquiring a sensor: the reference restarts at the vessel, moving as it moves,
+   * and travels back to the target; the integral takes up the thrust in force */
+  const double *eta = c->observer.eta, *nu = c->observer.nu;
+  const double moving[3] = {cos(eta[2]) * nu[0] - sin(eta[2]) * nu[1],
+                            sin(eta[2]) * nu[0] + cos(eta[2]) * nu[1], nu[2]};
+  for (int i = 0; i < 3; i++) {
+    if (!active[i])
+      continue;
+    c->reference.position[i] = eta[i];
+    c->reference.velocity[i] = moving[i];
+    c->reference.acceleration[i] = 0.0;
+  }
+  double in_force[3];
+  applied_tau(c, in_force);
+  shipsim_dp_controller_preset(&c->controller, eta, nu, &c->reference, c->wind_load, active,
+                               in_force);
+  memcpy(c->tau, in_force, sizeof c->tau);
+  if (c->mode == SHIPSIM_DP_AUTO_POSITION)
+    c->mode = SHIPSIM_DP_MOVE;
 }
 
 void shipsim_dp_console_set_thruster(shipsim_dp_console *c, unsigned i, bool in_use)
@@ -468,8 +503,9 @@ void shipsim_dp_console_step(shipsim_dp_console *c, double time, double dt,
   if (active[0] || active[2]) {
     bool saturated[3];
     for (int i = 0; i < 3; i++)
-      saturated[i] = c->allocation.saturated &&
-                     fabs(c->allocation.shortfall[i]) > 0.01 * c->controller.capacity[i];
+      saturated[i] = !c->in_command ||   /* nothing it orders is given: hold the integral */
+                     (c->allocation.saturated &&
+                      fabs(c->allocation.shortfall[i]) > 0.01 * c->controller.capacity[i]);
     shipsim_dp_controller_step(&c->controller, c->observer.eta, c->observer.nu, &c->reference,
                                c->wind_load, active, saturated, dt, tau);
   }

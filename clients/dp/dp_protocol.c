@@ -136,8 +136,12 @@ int shipsim_dp_command_parse(const char *text, shipsim_dp_command *out, char *er
     out->verb = SHIPSIM_DP_VERB_QUIT;
     return SHIPSIM_OK;
   }
+  if (strcmp(verb, "control") == 0 && count == 0) {
+    out->verb = SHIPSIM_DP_VERB_CONTROL;
+    return SHIPSIM_OK;
+  }
   return fail(error, error_size, "unknown command '%s' (mode, joystick, setpoint, move, heading, "
-                                 "thruster, limits, status, quit, at)", verb);
+                                 "thruster, limits, status, control, quit, at)", verb);
 }
 
 int shipsim_dp_command_apply(shipsim_dp_console *c, const shipsim_dp_command *cmd, char *reply,
@@ -197,6 +201,7 @@ int shipsim_dp_command_apply(shipsim_dp_console *c, const shipsim_dp_command *cm
   case SHIPSIM_DP_VERB_NONE:
   case SHIPSIM_DP_VERB_STATUS:
   case SHIPSIM_DP_VERB_QUIT:
+  case SHIPSIM_DP_VERB_CONTROL:
     break;
   }
   snprintf(reply, size, "%s", why);

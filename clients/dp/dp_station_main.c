@@ -331,6 +331,7 @@ static void request_control(station *s)
     return;
   }
   s->may_command = answer.kind == shipsim_EVENT_ACK;
+  shipsim_dp_console_command(&s->console, s->may_command);
   snprintf(s->authority, sizeof s->authority, "%s (%s)", s->may_command ? "propulsors" : "refused",
            answer.code != NULL ? answer.code : "");
   say(s, "control request: %s %s: %s", s->may_command ? "ACK" : "REFUSED",
@@ -348,16 +349,29 @@ static void read_authority(station *s)
     const shipsim_ControlAuthority *a = samples[i];
     if (!infos[i].valid_data || !same(a->vessel_id, s->vessel_id))
       continue;
+    /* in command only while every propulsor group is this station's: a free group is
+     * not (the server refuses orders for it: ask first, docs/authority.md) */
+    unsigned groups = 0, mine = 0;
+    const char *other = NULL;
     for (uint32_t k = 0; k < a->holders._length; k++) {
       const shipsim_AuthorityHolder *h = &a->holders._buffer[k];
       if (h->group == NULL || strncmp(h->group, "propulsor", 9) != 0)
         continue;
-      const bool mine = same(h->station_id, s->common.station_id);
-      const bool free_ = h->station_id == NULL || h->station_id[0] == '\0';
-      s->may_command = mine || free_;
-      snprintf(s->authority, sizeof s->authority, "%s", mine ? "propulsors (this station)"
-                                                         : free_ ? "free" : h->station_id);
+      groups++;
+      if (same(h->station_id, s->common.station_id))
+        mine++;
+      else if (other == NULL)
+        other = h->station_id != NULL && h->station_id[0] != '\0' ? h->station_id : "nobody";
     }
+    if (groups == 0)
+      continue;
+    s->may_command = mine == groups;
+    if (s->may_command)
+      snprintf(s->authority, sizeof s->authority, "propulsors (this station)");
+    else
+      snprintf(s->authority, sizeof s->authority, "%s holds propulsors ('control' asks)",
+               other != NULL ? other : "nobody");
+    shipsim_dp_console_command(&s->console, s->may_command);
   }
   if (n > 0)
     dds_return_loan(s->authority_reader, samples, n);
@@ -438,6 +452,12 @@ static void run_command(station *s, const shipsim_dp_command *cmd)
   case SHIPSIM_DP_VERB_QUIT:
     s->quit = true;
     say(s, "quit");
+    return;
+  case SHIPSIM_DP_VERB_CONTROL:
+    /* not waited for: ControlAuthority says when the thrusters are ours, a refusal comes
+     * as an event (on_event) */
+    control_request(s, shipsim_CONTROL_REQUEST);
+    say(s, "ok control of the propulsors requested");
     return;
   case SHIPSIM_DP_VERB_STATUS: {
     char line[4096];

@@ -188,6 +188,7 @@ int shipsim_dp_view_key(const shipsim_dp_console *c, char *line, size_t size)
   case 'h': snprintf(line, size, "mode auto-heading"); return 1;
   case 'p': snprintf(line, size, "mode auto-position"); return 1;
   case '0': snprintf(line, size, "joystick 0 0 0"); return 1;
+  case 'c': snprintf(line, size, "control"); return 1;
   case KEY_UP: return nudge(c, 0, 0.05, line, size);
   case KEY_DOWN: return nudge(c, 0, -0.05, line, size);
   case KEY_RIGHT: return nudge(c, 1, 0.05, line, size);

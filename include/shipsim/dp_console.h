@@ -56,6 +56,7 @@ typedef enum shipsim_dp_alarm {
   SHIPSIM_DP_ALARM_MRU_LOST = 10,
   SHIPSIM_DP_ALARM_THRUSTER_FAILED = 11,
   SHIPSIM_DP_ALARM_SERVER_LOST = 12,
+  SHIPSIM_DP_ALARM_NO_CONTROL = 13,   /* an active mode without the thrusters */
   SHIPSIM_DP_ALARM_COUNT
 } shipsim_dp_alarm;
 
@@ -127,6 +128,7 @@ typedef struct shipsim_dp_console {
   double wind_load[3];                       /* filtered estimate, body frame */
   double started;                            /* time of the first step */
   bool server_silent;
+  bool in_command;                           /* this console holds the thrusters */
 
   /* thrusters */
   bool have_feedback;
@@ -170,6 +172,12 @@ void shipsim_dp_console_feedback(shipsim_dp_console *c, unsigned count, const do
                                  const double azimuth[], const bool failed[]);
 /* The transport says whether the server's state still arrives. */
 void shipsim_dp_console_server(shipsim_dp_console *c, bool silent);
+/* Whether this console holds the thrusters (the server's control authority; true from
+ * init, for in-process use). Without them an active mode raises no_control and its
+ * integral holds still; getting them back restarts the reference from where the vessel
+ * is and presets the integral to the thrust in force, so the first orders continue what
+ * the thrusters were doing (bumpless), and auto-position travels back to its setpoint. */
+void shipsim_dp_console_command(shipsim_dp_console *c, bool in_command);
 
 /* Operator commands. Return SHIPSIM_OK, or SHIPSIM_E_STATE (with why) when the console
  * cannot do it. An auto mode asked for before the console has a position and heading

@@ -34,7 +34,8 @@ typedef enum shipsim_dp_verb {
   SHIPSIM_DP_VERB_LIMITS_POSITION,
   SHIPSIM_DP_VERB_LIMITS_HEADING,
   SHIPSIM_DP_VERB_STATUS,
-  SHIPSIM_DP_VERB_QUIT
+  SHIPSIM_DP_VERB_QUIT,
+  SHIPSIM_DP_VERB_CONTROL     /* ask the server for the thrusters again */
 } shipsim_dp_verb;
 
 typedef struct shipsim_dp_command {
@@ -51,7 +52,7 @@ typedef struct shipsim_dp_command {
 int shipsim_dp_command_parse(const char *line, shipsim_dp_command *out, char *error,
                              size_t error_size);
 
-/* Apply a parsed command (not STATUS, QUIT or a scheduled one) to the console; a reply
+/* Apply a parsed command (not STATUS, QUIT, CONTROL or a scheduled one) to the console; a reply
  * for the operator in reply. Returns SHIPSIM_OK or the console's refusal. */
 int shipsim_dp_command_apply(shipsim_dp_console *console, const shipsim_dp_command *command,
                              char *reply, size_t reply_size);

@@ -7,6 +7,7 @@
 # dp-command: mode auto-position
 # dp-command: at 150 move 10 0
 # dp-command: at 350 heading 10
+# dp-command: at 860 control
 # expect-dp-output: control request: ACK
 # expect-dp-output: ok auto-position armed
 # expect-dp-output: ok moving 10.0 m N, 0.0 m E
@@ -14,6 +15,9 @@
 # expect-dp-output: ALARM gnss_lost raised
 # expect-dp-output: ALARM gnss_lost cleared
 # expect-dp-output: ALARM thruster_failed raised
+# expect-dp-output: ALARM no_control raised
+# expect-dp-output: ok control of the propulsors requested
+# expect-dp-output: ALARM no_control cleared
 name: DP holds the OSV, steps 10 m and 10 deg, rides out a GNSS dropout and a thruster loss
 scenario: dp_osv
 vessel: osv
@@ -84,3 +88,21 @@ steps:
     expect: {topic: VesselState, field: pose.yaw, near_deg: 10.0, tolerance_deg: 2.0}
   - at: 840
     expect: {topic: SimulationStatus, field: refused.out_of_range, equals: 0}
+  - name: the instructor takes the thrusters away from the DP console
+    at: 850
+    control: {action: revoke, group: propulsors}
+  - expect_event: {kind: ack, code: applied}
+  - name: the console says it is out of command
+    within: [850, 852]
+    expect: {topic: Event, where: {code: dp_no_control, kind: alarm}, field: severity, equals: alarm}
+  - name: and orders nothing meanwhile (no refusal for a group it does not hold)
+    at: 859
+    expect: {topic: SimulationStatus, field: refused.no_authority, equals: 0}
+  - name: the operator asks again at 860 (dp-command 'control'); the alarm clears
+    within: [860, 863]
+    expect: {topic: Event, where: {code: dp_no_control, kind: alarm_cleared}, field: severity, equals: info}
+  - name: and the vessel is brought back to the setpoint
+    during: [930, 960]
+    expect: {topic: VesselState, field: pose.north, between: [7.0, 13.0]}
+  - during: [930, 960]
+    expect: {topic: VesselState, field: pose.east, between: [-3.0, 3.0]}

@@ -454,6 +454,67 @@ static void test_console_turning_is_not_saturation(void **state)
   assert_true(c.alarm_active[SHIPSIM_DP_ALARM_SATURATION]);
 }
 
+/* Out of command (the instructor took the thrusters) an active mode raises no_control and
+ * holds its integral; back in command the first demand is the thrust in force (bumpless)
+ * and auto-position travels back to its setpoint. */
+static void test_console_out_of_command(void **state)
+{
+  (void)state;
+  shipsim_dp_console c;
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  feed(&c, 0.0, 0.0, 0.0, 0.0);
+  shipsim_dp_console_step(&c, 0.0, 0.1, &o);
+  assert_int_equal(shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why),
+                   SHIPSIM_OK);
+  double t = 0.1;
+  for (; t < 5.0; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+  }
+  assert_false(c.alarm_active[SHIPSIM_DP_ALARM_NO_CONTROL]);
+  shipsim_dp_console_command(&c, false);
+  double held[3];
+  memcpy(held, c.controller.integral, sizeof held);
+  for (; t < 20.0; t += 0.1) {   /* the vessel is pushed 3 m north meanwhile */
+    feed(&c, t, 3.0 * (t - 5.0) / 15.0, 0.0, 0.0);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+  }
+  assert_true(c.alarm_active[SHIPSIM_DP_ALARM_NO_CONTROL]);
+  for (int i = 0; i < 3; i++)
+    assert_true(c.controller.integral[i] == held[i]);
+  /* the thrusters were giving 50 kN ahead from the other station's orders */
+  double rpm[SHIPSIM_DP_MAX_THRUSTERS] = {0}, azimuth[SHIPSIM_DP_MAX_THRUSTERS] = {0};
+  bool failed[SHIPSIM_DP_MAX_THRUSTERS] = {false};
+  unsigned azimuth_index = 0;
+  for (unsigned j = 0; j < model.thruster_count; j++)
+    if (model.thrusters[j].kind == SHIPSIM_DP_AZIMUTH)
+      azimuth_index = j;
+  const shipsim_dp_thruster *az = &model.thrusters[azimuth_index];
+  double lo = 0.0, hi = az->max_rpm;   /* the rpm that gives 50 kN */
+  for (int k = 0; k < 60; k++) {
+    const double mid = 0.5 * (lo + hi);
+    if (shipsim_dp_rpm_to_thrust(az, mid) < 50e3)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  rpm[azimuth_index] = lo;
+  shipsim_dp_console_feedback(&c, model.thruster_count, rpm, azimuth, failed);
+  shipsim_dp_console_command(&c, true);
+  /* (one azimuth pointing ahead, off the centreline: its moment too) */
+  assert_true(fabs(c.tau[0] - 50e3) < 1.0 && fabs(c.tau[1]) < 1.0 &&
+              fabs(c.tau[2] + az->y * 50e3) < 1.0);
+  assert_int_equal(c.mode, SHIPSIM_DP_MOVE);   /* back to the setpoint it kept */
+  feed(&c, t, 3.0, 0.0, 0.0);
+  shipsim_dp_console_step(&c, t, 0.1, &o);
+  assert_false(c.alarm_active[SHIPSIM_DP_ALARM_NO_CONTROL]);
+  /* the first demand continues from the thrust in force: within 10 % of one azimuth */
+  assert_true(fabs(c.tau[0] - 50e3) < 0.1 * az->max_thrust);
+  assert_true(fabs(c.reference.target[0]) < 1e-9);
+}
+
 static void test_protocol(void **state)
 {
   (void)state;
@@ -498,6 +559,7 @@ int main(void)
       cmocka_unit_test(test_console_alarms),
       cmocka_unit_test(test_console_saturation_off_delay),
       cmocka_unit_test(test_console_turning_is_not_saturation),
+      cmocka_unit_test(test_console_out_of_command),
       cmocka_unit_test(test_protocol),
   };
   return cmocka_run_group_tests(tests, load, unload);
