@@ -29,7 +29,9 @@ typedef struct options {
   shipsim_common_options common;
   double wait_s;            /* for the server, the joined notice */
   double answer_s;          /* for the answer to the verb */
+  bool hold;                /* override: keep the group until Ctrl-C */
   int verb_index;
+  int argc;                 /* argc without a --hold after the verb */
 } options;
 
 static void usage(void)
@@ -40,7 +42,9 @@ static void usage(void)
          "was applied, 1 if it was refused or not answered, 2 for bad usage.\n\n"
          "Verbs:\n%s\nOptions:\n"
          "  --wait S            wait up to S s for the server and its welcome (default 10)\n"
-         "  --answer-timeout S  wait up to S s for the answer to the verb (default 5)\n%s",
+         "  --answer-timeout S  wait up to S s for the answer to the verb (default 5)\n"
+         "  --hold              with override: stay, holding the group (the trainee cannot\n"
+         "                      take it) until Ctrl-C, then give it back\n%s",
          instructor_verbs_help, shipsim_common_options_help());
 }
 
@@ -49,6 +53,8 @@ static void parse(options *o, int argc, char **argv, char *id, unsigned id_size)
   shipsim_common_options_init(&o->common, "instructor", id, id_size);
   o->wait_s = 10.0;
   o->answer_s = 5.0;
+  o->hold = false;
+  o->argc = argc;
   o->verb_index = argc;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
@@ -61,6 +67,8 @@ static void parse(options *o, int argc, char **argv, char *id, unsigned id_size)
     if (strcmp(a, "--wait") == 0) {
       o->wait_s = shipsim_parse_double(program, a, shipsim_option_value(program, argc, argv, &i),
                                        0.1, 3600.0);
+    } else if (strcmp(a, "--hold") == 0) {
+      o->hold = true;
     } else if (strcmp(a, "--answer-timeout") == 0) {
       o->answer_s = shipsim_parse_double(program, a,
                                          shipsim_option_value(program, argc, argv, &i), 0.1, 600);
@@ -69,6 +77,18 @@ static void parse(options *o, int argc, char **argv, char *id, unsigned id_size)
       exit(SHIPSIM_EXIT_USAGE);
     } else {
       o->verb_index = i;
+      /* --hold may also follow the verb (override steering --hold) */
+      for (int k = i; k < argc; k++) {
+        if (strcmp(argv[k], "--hold") != 0)
+          continue;
+        o->hold = true;
+        for (int m = k; m + 1 < argc; m++)
+          argv[m] = argv[m + 1];
+        argc--;
+        argv[argc] = NULL;
+        k--;
+      }
+      o->argc = argc;
       return;
     }
   }
@@ -152,6 +172,21 @@ static int send_verb(const options *o, const instructor_verb *v, dds_entity_t pa
   return a.answered && a.applied ? SHIPSIM_EXIT_OK : SHIPSIM_EXIT_FAILURE;
 }
 
+/* After an override with --hold: stay a live station (heartbeats), so the group stays this
+ * station's, until Ctrl-C or SIGTERM; leaving then gives it back (the server frees what a
+ * station that leaves holds, with the orders in force kept). */
+static void hold_until_stopped(shipsim_station_link *link, const instructor_verb *v,
+                               const char *vessel, volatile int *stop)
+{
+  printf("holding %s of %s: Ctrl-C gives it back\n", v->group, vessel);
+  fflush(stdout);
+  while (!*stop) {
+    shipsim_station_link_heartbeat(link, 0, false);
+    shipsim_client_sleep(0.1);
+  }
+  printf("giving back %s of %s\n", v->group, vessel);
+}
+
 int main(int argc, char **argv)
 {
   options o;
@@ -159,9 +194,14 @@ int main(int argc, char **argv)
   parse(&o, argc, argv, id, sizeof id);
   instructor_verb verb;
   char error[256];
-  if (instructor_parse(argc - o.verb_index, argv + o.verb_index, &verb, error, sizeof error) <
+  if (instructor_parse(o.argc - o.verb_index, argv + o.verb_index, &verb, error, sizeof error) <
       0) {
     fprintf(stderr, "%s: %s\n", program, error);
+    return SHIPSIM_EXIT_USAGE;
+  }
+  if (o.hold && !(verb.kind == INSTRUCTOR_CONTROL &&
+                  verb.control_action == shipsim_CONTROL_OVERRIDE)) {
+    fprintf(stderr, "%s: --hold goes with override\n", program);
     return SHIPSIM_EXIT_USAGE;
   }
   volatile int *stop = shipsim_client_install_signals();
@@ -192,6 +232,8 @@ int main(int argc, char **argv)
   case INSTRUCTOR_SIMULATION:
   case INSTRUCTOR_CONTROL:
     status = send_verb(&o, &verb, participant, link, vessel);
+    if (status == SHIPSIM_EXIT_OK && o.hold)
+      hold_until_stopped(link, &verb, vessel, stop);
     break;
   case INSTRUCTOR_STATIONS:
     status = instructor_stations(participant, link, status_reader, &server);

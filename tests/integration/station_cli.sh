@@ -260,6 +260,18 @@ instructor_tests() {
   check "revoke steering" run 0 "$o" "$i" --domain "$domain" revoke steering
   check "override all" run 0 "$o" "$i" --domain "$domain" override all
   wait "$trainee"
+  # --hold: the instructor keeps steering; a helm cannot take it until Ctrl-C gives it back
+  "$i" --domain "$domain" override steering --hold >"$work/hold" 2>&1 &
+  local holder=$!
+  sleep 2
+  check "override steering --hold: holding" has "$work/hold" "holding steering of"
+  check "a helm cannot take the held steering: exit 1" \
+    run 1 "$o" "$bin/shipsim-helm" --domain "$domain" --rudder-deg 3
+  kill -INT "$holder"
+  check "Ctrl-C gives it back: exit 0" wait "$holder"
+  check "... said so" has "$work/hold" "giving back steering"
+  check "then the helm takes it" run 0 "$o" "$bin/shipsim-helm" --domain "$domain" --rudder-deg 3
+  check "--hold goes with override only: exit 2" run 2 "$o" "$i" --domain "$domain" revoke steering --hold
 
   # time scale 4: four times faster than the wall clock, measured on the server's own
   # clocks (sim time and wall time of its status samples), over about 4 s of wall time
