@@ -86,10 +86,14 @@ static void test_steps(void **state)
   print_message("10 m step: settle %.1f s, overshoot %.1f %%; 10 deg step: settle %.1f s, "
                 "overshoot %.1f %%\n", p.settle_time, 100.0 * p.overshoot, h.settle_time,
                 100.0 * h.overshoot);
-  assert_true(p.settle_time <= 120.0);
-  assert_true(p.overshoot < 0.10);
-  assert_true(h.settle_time <= 120.0);
-  assert_true(h.overshoot < 0.05);
+  /* Measured (deterministic, seeded): 59.4 s / 2.9 % and 49.3 s / 1.1 %. The bounds keep
+   * the console at least as good as the source material's GA-tuned PID (about 100 s to
+   * its target heading) with room for a different compiler's rounding, and catch a
+   * tuning that loses half its speed or doubles its overshoot. */
+  assert_true(p.settle_time <= 90.0);
+  assert_true(p.overshoot < 0.05);
+  assert_true(h.settle_time <= 90.0);
+  assert_true(h.overshoot < 0.03);
 }
 
 static void test_thruster_loss(void **state)
