@@ -11,10 +11,12 @@
  * The actuator is reported `failed` in VesselState while a fault is on it; cleared, it
  * follows its order again at the normal rate.
  *
- * Sensor faults (GNSS dropout/freeze/jump, gyro drift/freeze, MRU and wind-sensor
- * dropout) are checked, stored and announced like the others; the sensor suites
+ * Sensor faults — each of GNSS, gyro, MRU and wind sensor can drop out, freeze, drift or
+ * jump — are checked, stored and announced like the others; the sensor suites
  * (shipsim/sensors.h, server/core/session_sensors.c) take them up at the next tick. Their
- * `target` is the sensor's index among the vessel's sensors of that kind.
+ * `target` is the sensor's index among the vessel's sensors of that kind; `value` is the
+ * drift rate (GNSS m/s, the others rad/s) or the jump (GNSS m, the others rad); the MRU's
+ * drift and jump act on roll and on pitch, the wind sensor's on its direction.
  *
  * Every inject and clear is an ALARM / ALARM_CLEARED event (code "fault"); a reset of the
  * session clears every fault.
@@ -46,6 +48,16 @@ typedef enum shipsim_fault_kind {
   SHIPSIM_FAULT_GYRO_FREEZE,
   SHIPSIM_FAULT_MRU_DROPOUT,
   SHIPSIM_FAULT_WIND_SENSOR_DROPOUT,
+  /* appended after the first eleven, so those keep their values */
+  SHIPSIM_FAULT_GNSS_DRIFT,
+  SHIPSIM_FAULT_GYRO_DROPOUT,
+  SHIPSIM_FAULT_GYRO_JUMP,
+  SHIPSIM_FAULT_MRU_FREEZE,
+  SHIPSIM_FAULT_MRU_DRIFT,
+  SHIPSIM_FAULT_MRU_JUMP,
+  SHIPSIM_FAULT_WIND_SENSOR_FREEZE,
+  SHIPSIM_FAULT_WIND_SENSOR_DRIFT,
+  SHIPSIM_FAULT_WIND_SENSOR_JUMP,
   SHIPSIM_FAULT_KIND_COUNT
 } shipsim_fault_kind;
 

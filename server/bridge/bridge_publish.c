@@ -16,6 +16,14 @@
 
 #define SHIPSIM_MAX_STATUS_FAULTS 32
 
+/* FaultKind crosses the bridge by value (here and in bridge_intake.c): the core's enum
+ * must number the kinds as the IDL does. */
+_Static_assert((int)shipsim_FAULT_WIND_SENSOR_DROPOUT == (int)SHIPSIM_FAULT_WIND_SENSOR_DROPOUT &&
+                   (int)shipsim_FAULT_GNSS_DRIFT == (int)SHIPSIM_FAULT_GNSS_DRIFT &&
+                   (int)shipsim_FAULT_WIND_SENSOR_JUMP == (int)SHIPSIM_FAULT_WIND_SENSOR_JUMP &&
+                   (int)shipsim_FAULT_WIND_SENSOR_JUMP + 1 == (int)SHIPSIM_FAULT_KIND_COUNT,
+               "FaultKind of session_types.idl and shipsim_fault_kind differ");
+
 static char *mutable_text(const char *s)
 {
   return (char *)(s != NULL ? s : "");

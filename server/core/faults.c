@@ -25,7 +25,10 @@
 static const char *const kind_names[SHIPSIM_FAULT_KIND_COUNT] = {
     "rudder_jam",  "steering_pump", "engine_trip", "thruster_failure",
     "gnss_dropout", "gnss_freeze",  "gnss_jump",   "gyro_drift",
-    "gyro_freeze",  "mru_dropout",  "wind_sensor_dropout"};
+    "gyro_freeze",  "mru_dropout",  "wind_sensor_dropout",
+    "gnss_drift",   "gyro_dropout", "gyro_jump",   "mru_freeze",
+    "mru_drift",    "mru_jump",     "wind_sensor_freeze", "wind_sensor_drift",
+    "wind_sensor_jump"};
 
 const char *shipsim_fault_kind_name(shipsim_fault_kind kind)
 {

@@ -210,6 +210,16 @@ static void test_sensor_faults_and_refusals(void **state)
   assert_int_equal(shipsim_session_fault_count(f->session), 1);
   assert_string_equal(shipsim_fault_kind_name(SHIPSIM_FAULT_WIND_SENSOR_DROPOUT),
                       "wind_sensor_dropout");
+  /* the kinds appended later keep the first eleven's values, and every kind has a name */
+  assert_int_equal(SHIPSIM_FAULT_WIND_SENSOR_DROPOUT, 10);
+  assert_int_equal(SHIPSIM_FAULT_GNSS_DRIFT, 11);
+  assert_int_equal(SHIPSIM_FAULT_WIND_SENSOR_JUMP, 19);
+  for (int k = 0; k < SHIPSIM_FAULT_KIND_COUNT; k++)
+    assert_string_not_equal(shipsim_fault_kind_name((shipsim_fault_kind)k), "unknown");
+  assert_string_equal(shipsim_fault_kind_name(SHIPSIM_FAULT_GNSS_DRIFT), "gnss_drift");
+  assert_string_equal(shipsim_fault_kind_name(SHIPSIM_FAULT_MRU_FREEZE), "mru_freeze");
+  assert_string_equal(shipsim_fault_kind_name(SHIPSIM_FAULT_WIND_SENSOR_JUMP),
+                      "wind_sensor_jump");
 }
 
 static void test_reset_clears(void **state)

@@ -7,7 +7,11 @@
  *   - every fault shows as docs/sensors.md says (dropout INVALID, freeze repeats, drift
  *     grows, jump DEGRADED) and clearing it restores the sensor;
  *   - the session queues readings every tick, and the instructor's sensor faults (the
- *     session's fault table) reach the sensors; a sensor the vessel lacks is refused.
+ *     session's fault table) reach the sensors; a sensor the vessel lacks is refused;
+ *   - each FaultKind added later (GNSS drift, gyro dropout and jump, MRU freeze, drift and
+ *     jump, wind-sensor freeze, drift and jump) does what docs/sensors.md says against a
+ *     twin session without it, and clearing it gives the twin's readings again; with
+ *     noise, the same seed and faults give the same readings.
  */
 #include <math.h>
 #include <setjmp.h>
@@ -340,6 +344,272 @@ static void test_session_sensors(void **state)
   shipsim_session_destroy(&s);
 }
 
+/*
+ * The instructor's sensor faults through the session, each kind against a twin session
+ * without it. The sensors have no noise, so a faulty reading differs from the twin's by
+ * exactly the fault; the ship turns (rudder 10 deg) in a 10 m/s wind from 060 so that a
+ * frozen reading is seen to stand still.
+ */
+typedef struct quiet_session {
+  test_scenario sc;
+  shipsim_sensors_config sensors;
+  shipsim_session *s;
+  shipsim_sensor_sample last[SHIPSIM_SENSOR_KIND_COUNT];
+} quiet_session;
+
+static void quiet_start(quiet_session *q, bool noisy)
+{
+  memset(q, 0, sizeof *q);
+  test_scenario_init(&q->sc);
+  shipsim_sensors_config_defaults(&q->sensors, &q->sc.vessel.config);
+  for (unsigned k = 0; k < SHIPSIM_SENSOR_KIND_COUNT && !noisy; k++)
+    for (unsigned i = 0; i < q->sensors.count[k]; i++) {
+      q->sensors.sensors[k][i].noise = 0.0;
+      q->sensors.sensors[k][i].rate_noise = 0.0;
+      q->sensors.sensors[k][i].bias = 0.0;
+    }
+  q->sc.vessel.config.sensors = &q->sensors;
+  q->sc.vessels[0].initial.rudder_deg = 10.0;
+  q->sc.scenario.environment.wind_speed = 10.0;
+  q->sc.scenario.environment.wind_direction_deg = 60.0;
+  shipsim_diagnostic d;
+  q->s = shipsim_session_create(&q->sc.scenario, &d);
+  assert_non_null(q->s);
+}
+
+static void quiet_run(quiet_session *q, double seconds)
+{
+  shipsim_sensor_suite *suite = shipsim_session_sensors(q->s, 0);
+  for (long i = lround(seconds * 50.0); i > 0; i--) {
+    assert_int_equal(shipsim_session_step(q->s), SHIPSIM_OK);
+    shipsim_sensor_sample x;
+    while (shipsim_sensor_suite_take(suite, &x))
+      q->last[x.kind] = x;
+  }
+  test_drain_events(q->s);
+}
+
+static void quiet_fault(quiet_session *q, shipsim_fault_kind kind, double value, bool inject)
+{
+  shipsim_fault_order o = {.vessel_id = "", .kind = kind, .target = 0, .value = value};
+  shipsim_refusal why;
+  char text[256];
+  assert_int_equal(inject ? shipsim_session_inject_fault(q->s, &o, text, sizeof text, &why)
+                          : shipsim_session_clear_fault(q->s, &o, text, sizeof text, &why),
+                   SHIPSIM_OK);
+}
+
+#define NEAR(a, b) assert_true(fabs((a) - (b)) < 1e-9)
+
+/* Every measured value of two readings of a kind agrees. */
+static void same_reading(const shipsim_sensor_sample *a, const shipsim_sensor_sample *b)
+{
+  assert_int_equal(a->kind, b->kind);
+  switch (a->kind) {
+  case SHIPSIM_SENSOR_GNSS:
+    NEAR(a->value.gnss.north, b->value.gnss.north);
+    NEAR(a->value.gnss.east, b->value.gnss.east);
+    NEAR(a->value.gnss.latitude, b->value.gnss.latitude);
+    NEAR(a->value.gnss.longitude, b->value.gnss.longitude);
+    NEAR(a->value.gnss.speed_over_ground, b->value.gnss.speed_over_ground);
+    NEAR(a->value.gnss.hdop, b->value.gnss.hdop);
+    break;
+  case SHIPSIM_SENSOR_GYRO:
+    NEAR(a->value.gyro.heading, b->value.gyro.heading);
+    NEAR(a->value.gyro.rate_of_turn, b->value.gyro.rate_of_turn);
+    break;
+  case SHIPSIM_SENSOR_MRU:
+    NEAR(a->value.mru.roll, b->value.mru.roll);
+    NEAR(a->value.mru.pitch, b->value.mru.pitch);
+    NEAR(a->value.mru.heave, b->value.mru.heave);
+    NEAR(a->value.mru.roll_rate, b->value.mru.roll_rate);
+    NEAR(a->value.mru.heave_rate, b->value.mru.heave_rate);
+    for (int i = 0; i < 3; i++)
+      NEAR(a->value.mru.acceleration[i], b->value.mru.acceleration[i]);
+    break;
+  case SHIPSIM_SENSOR_WIND:
+  case SHIPSIM_SENSOR_KIND_COUNT:
+    NEAR(a->value.wind.apparent_speed, b->value.wind.apparent_speed);
+    NEAR(a->value.wind.apparent_direction, b->value.wind.apparent_direction);
+    NEAR(a->value.wind.true_speed, b->value.wind.true_speed);
+    NEAR(a->value.wind.true_direction, b->value.wind.true_direction);
+    break;
+  }
+}
+
+/* How far the readings of a kind have moved: the largest change of a measured value. */
+static double moved(const shipsim_sensor_sample *a, const shipsim_sensor_sample *b)
+{
+  if (a->kind == SHIPSIM_SENSOR_MRU)
+    return fmax(fmax(fabs(a->value.mru.roll - b->value.mru.roll),
+                     fabs(a->value.mru.acceleration[0] - b->value.mru.acceleration[0])),
+                fabs(a->value.mru.acceleration[1] - b->value.mru.acceleration[1]));
+  return fmax(fabs(a->value.wind.apparent_speed - b->value.wind.apparent_speed),
+              fabs(shipsim_wrap_pi(a->value.wind.apparent_direction -
+                                   b->value.wind.apparent_direction)));
+}
+
+typedef struct new_fault_case {
+  shipsim_fault_kind kind;
+  shipsim_sensor_kind sensor;
+  shipsim_sensor_fault fault;
+  double value;               /* on the wire: m/s, m, rad/s or rad */
+} new_fault_case;
+
+/* The faulty reading f against the twin's r, `since` s after the injection. */
+static void check_effect(const new_fault_case *c, const shipsim_sensor_sample *f,
+                         const shipsim_sensor_sample *r, const shipsim_sensor_sample *before,
+                         double since, double *gnss_direction)
+{
+  assert_true(f->time_ns == r->time_ns);
+  assert_int_equal(f->fault, c->fault);
+  const double offset = c->fault == SHIPSIM_SENSOR_FAULT_DRIFT ? c->value * since : c->value;
+  switch (c->kind) {
+  case SHIPSIM_FAULT_GNSS_DRIFT: {
+    /* 0.5 m/s: about 5 m after 10 s (the last fix out is stamped ~9.5 s), always in the
+     * direction drawn at the injection; the receiver, its corrections lost, says NORMAL */
+    const double dn = f->value.gnss.north - r->value.gnss.north;
+    const double de = f->value.gnss.east - r->value.gnss.east;
+    assert_true(fabs(hypot(dn, de) - offset) < 1e-6);
+    if (since > 9.0)
+      assert_true(hypot(dn, de) > 4.5 && hypot(dn, de) <= 5.0);
+    if (*gnss_direction > 10.0)
+      *gnss_direction = atan2(de, dn);
+    else
+      assert_true(fabs(shipsim_wrap_pi(atan2(de, dn) - *gnss_direction)) < 1e-6);
+    assert_true(fabs(f->value.gnss.latitude - r->value.gnss.latitude) > 0.0);
+    NEAR(f->value.gnss.speed_over_ground, r->value.gnss.speed_over_ground);
+    assert_int_equal(f->quality, SHIPSIM_QUALITY_NORMAL);
+    NEAR(f->value.gnss.age_of_differential, 0.0);
+    break;
+  }
+  case SHIPSIM_FAULT_GYRO_DROPOUT:
+    assert_true(isnan(f->value.gyro.heading) && isnan(f->value.gyro.rate_of_turn));
+    assert_int_equal(f->quality, SHIPSIM_QUALITY_INVALID);
+    break;
+  case SHIPSIM_FAULT_GYRO_JUMP:
+    NEAR(shipsim_wrap_pi(f->value.gyro.heading - r->value.gyro.heading), offset);
+    NEAR(f->value.gyro.rate_of_turn, r->value.gyro.rate_of_turn);
+    assert_int_equal(f->quality, SHIPSIM_QUALITY_NORMAL);
+    break;
+  case SHIPSIM_FAULT_MRU_FREEZE:
+  case SHIPSIM_FAULT_WIND_SENSOR_FREEZE:
+    /* the last healthy reading, repeated with new stamps while the truth moves on; the
+     * sensor does not know */
+    same_reading(f, before);
+    assert_true(f->time_ns > before->time_ns);
+    assert_true(moved(r, before) > 1e-4);
+    assert_int_equal(f->quality, SHIPSIM_QUALITY_NORMAL);
+    break;
+  case SHIPSIM_FAULT_MRU_DRIFT:
+  case SHIPSIM_FAULT_MRU_JUMP:
+    NEAR(f->value.mru.roll - r->value.mru.roll, offset);
+    NEAR(f->value.mru.pitch - r->value.mru.pitch, offset);
+    NEAR(f->value.mru.heave, r->value.mru.heave);
+    NEAR(f->value.mru.roll_rate, r->value.mru.roll_rate);
+    assert_int_equal(f->quality, SHIPSIM_QUALITY_NORMAL);
+    break;
+  case SHIPSIM_FAULT_WIND_SENSOR_DRIFT:
+  case SHIPSIM_FAULT_WIND_SENSOR_JUMP:
+    NEAR(shipsim_wrap_pi(f->value.wind.apparent_direction - r->value.wind.apparent_direction),
+         offset);
+    NEAR(shipsim_wrap_pi(f->value.wind.true_direction - r->value.wind.true_direction), offset);
+    NEAR(f->value.wind.apparent_speed, r->value.wind.apparent_speed);
+    NEAR(f->value.wind.true_speed, r->value.wind.true_speed);
+    assert_int_equal(f->quality, SHIPSIM_QUALITY_NORMAL);
+    break;
+  default:
+    fail();
+  }
+}
+
+static void test_session_new_faults(void **state)
+{
+  (void)state;
+  static const new_fault_case cases[] = {
+      {SHIPSIM_FAULT_GNSS_DRIFT, SHIPSIM_SENSOR_GNSS, SHIPSIM_SENSOR_FAULT_DRIFT, 0.5},
+      {SHIPSIM_FAULT_GYRO_DROPOUT, SHIPSIM_SENSOR_GYRO, SHIPSIM_SENSOR_FAULT_DROPOUT, 0.0},
+      {SHIPSIM_FAULT_GYRO_JUMP, SHIPSIM_SENSOR_GYRO, SHIPSIM_SENSOR_FAULT_JUMP, 10.0 * SHIPSIM_DEG},
+      {SHIPSIM_FAULT_MRU_FREEZE, SHIPSIM_SENSOR_MRU, SHIPSIM_SENSOR_FAULT_FREEZE, 0.0},
+      {SHIPSIM_FAULT_MRU_DRIFT, SHIPSIM_SENSOR_MRU, SHIPSIM_SENSOR_FAULT_DRIFT, 0.1 * SHIPSIM_DEG},
+      {SHIPSIM_FAULT_MRU_JUMP, SHIPSIM_SENSOR_MRU, SHIPSIM_SENSOR_FAULT_JUMP, 2.0 * SHIPSIM_DEG},
+      {SHIPSIM_FAULT_WIND_SENSOR_FREEZE, SHIPSIM_SENSOR_WIND, SHIPSIM_SENSOR_FAULT_FREEZE, 0.0},
+      {SHIPSIM_FAULT_WIND_SENSOR_DRIFT, SHIPSIM_SENSOR_WIND, SHIPSIM_SENSOR_FAULT_DRIFT,
+       1.0 * SHIPSIM_DEG},
+      {SHIPSIM_FAULT_WIND_SENSOR_JUMP, SHIPSIM_SENSOR_WIND, SHIPSIM_SENSOR_FAULT_JUMP,
+       -20.0 * SHIPSIM_DEG},
+  };
+  quiet_session f, r;
+  quiet_start(&f, false);
+  quiet_start(&r, false);
+  quiet_run(&f, 2.0);
+  quiet_run(&r, 2.0);
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    const new_fault_case *c = &cases[i];
+    const shipsim_sensor_sample before = f.last[c->sensor];
+    assert_int_equal(before.fault, SHIPSIM_SENSOR_FAULT_NONE);
+    const int64_t t0 = shipsim_session_time_ns(f.s);
+    quiet_fault(&f, c->kind, c->value, true);
+    assert_int_equal(shipsim_session_fault_count(f.s), 1);
+    double direction = 99.0;
+    for (int half = 0; half < 2; half++) {
+      quiet_run(&f, 5.0);
+      quiet_run(&r, 5.0);
+      const shipsim_sensor_sample *a = &f.last[c->sensor];
+      check_effect(c, a, &r.last[c->sensor], &before, (double)(a->time_ns - t0) * 1e-9,
+                   &direction);
+    }
+    /* cleared, the sensor reads as its twin again at once: a drift's error is back to 0,
+     * as after a sensor reset */
+    quiet_fault(&f, c->kind, 0.0, false);
+    quiet_run(&f, 1.0);
+    quiet_run(&r, 1.0);
+    same_reading(&f.last[c->sensor], &r.last[c->sensor]);
+    assert_int_equal(f.last[c->sensor].quality, r.last[c->sensor].quality);
+    assert_int_equal(f.last[c->sensor].fault, SHIPSIM_SENSOR_FAULT_NONE);
+  }
+  shipsim_session_destroy(&f.s);
+  shipsim_session_destroy(&r.s);
+}
+
+/* With the default noise: the same seed and faults give the same readings, and a GNSS
+ * drift of 0.5 m/s is 5 m +- the noise after 10 s (white 0.15 m per axis on each of the
+ * two readings, the 300 s bias nearly common: 1 m is more than 4 sigma). */
+static void test_session_fault_noise(void **state)
+{
+  (void)state;
+  quiet_session a, b, healthy;
+  quiet_start(&a, true);
+  quiet_start(&b, true);
+  quiet_start(&healthy, true);
+  quiet_run(&a, 1.0);
+  quiet_run(&b, 1.0);
+  quiet_run(&healthy, 1.0);
+  const int64_t t0 = shipsim_session_time_ns(a.s);
+  quiet_fault(&a, SHIPSIM_FAULT_GNSS_DRIFT, 0.5, true);
+  quiet_fault(&b, SHIPSIM_FAULT_GNSS_DRIFT, 0.5, true);
+  quiet_fault(&a, SHIPSIM_FAULT_WIND_SENSOR_JUMP, 30.0 * SHIPSIM_DEG, true);
+  quiet_fault(&b, SHIPSIM_FAULT_WIND_SENSOR_JUMP, 30.0 * SHIPSIM_DEG, true);
+  quiet_run(&a, 10.0);
+  quiet_run(&b, 10.0);
+  quiet_run(&healthy, 10.0);
+  for (unsigned k = 0; k < SHIPSIM_SENSOR_KIND_COUNT; k++) {
+    assert_true(a.last[k].time_ns == b.last[k].time_ns);
+    same_reading(&a.last[k], &b.last[k]);
+  }
+  const shipsim_sensor_sample *g = &a.last[SHIPSIM_SENSOR_GNSS];
+  const double off = hypot(g->value.gnss.north - healthy.last[SHIPSIM_SENSOR_GNSS].value.gnss.north,
+                           g->value.gnss.east - healthy.last[SHIPSIM_SENSOR_GNSS].value.gnss.east);
+  assert_true(fabs(off - 0.5 * (double)(g->time_ns - t0) * 1e-9) < 1.0);
+  /* wind direction noise 2 deg on each reading: 30 deg +- 12 (more than 4 sigma) */
+  const double jump = shipsim_wrap_pi(a.last[SHIPSIM_SENSOR_WIND].value.wind.apparent_direction -
+                                      healthy.last[SHIPSIM_SENSOR_WIND].value.wind.apparent_direction);
+  assert_true(fabs(jump - 30.0 * SHIPSIM_DEG) < 12.0 * SHIPSIM_DEG);
+  shipsim_session_destroy(&a.s);
+  shipsim_session_destroy(&b.s);
+  shipsim_session_destroy(&healthy.s);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -350,6 +620,8 @@ int main(void)
       cmocka_unit_test(test_faults),
       cmocka_unit_test(test_config_check),
       cmocka_unit_test(test_session_sensors),
+      cmocka_unit_test(test_session_new_faults),
+      cmocka_unit_test(test_session_fault_noise),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
