@@ -66,5 +66,10 @@ extern const char instructor_verbs_help[];
 
 /* The fault kinds by name ("rudder_jam", ...), NULL-terminated, in FaultKind order. */
 extern const char *const instructor_fault_names[];
+/* Its name ("?" for a kind this build does not know), and whether its VALUE is typed in
+ * degrees (or deg/s) and sent in radians: the gyro's, MRU's and wind sensor's drift and
+ * jump. */
+const char *instructor_fault_name(uint32_t kind);
+bool instructor_fault_in_degrees(uint32_t kind);
 
 #endif

@@ -23,10 +23,13 @@ const char instructor_verbs_help[] =
     "                           from DIR deg (refused by a server without a wave model)\n"
     "  fault inject KIND TARGET [VALUE]   KIND: rudder_jam, steering_pump (VALUE: rate\n"
     "  fault clear KIND TARGET            factor, default 0.5), engine_trip,\n"
-    "                           thruster_failure, gnss_dropout, gnss_freeze, gnss_jump\n"
-    "                           (VALUE m), gyro_drift (VALUE deg/s), gyro_freeze,\n"
-    "                           mru_dropout, wind_sensor_dropout; TARGET: rudder,\n"
-    "                           propulsor or sensor index\n"
+    "                           thruster_failure, or a sensor fault SENSOR_FAULT:\n"
+    "                           SENSOR gnss, gyro, mru or wind_sensor; FAULT dropout,\n"
+    "                           freeze, drift (VALUE: gnss m/s in a direction the sensor\n"
+    "                           draws; gyro deg/s on heading; mru deg/s on roll and\n"
+    "                           pitch; wind_sensor deg/s on direction) or jump (VALUE:\n"
+    "                           gnss m, the others deg likewise); e.g. gnss_drift 0 0.5.\n"
+    "                           TARGET: rudder, propulsor or sensor index\n"
     "  grant GROUP STATION      give GROUP (steering, propulsor:N, propulsors, all) of the\n"
     "                           vessel to STATION\n"
     "  revoke GROUP             take GROUP from whoever holds it (nobody holds it then)\n"
@@ -38,7 +41,31 @@ const char instructor_verbs_help[] =
 const char *const instructor_fault_names[] = {
     "rudder_jam",  "steering_pump", "engine_trip", "thruster_failure",
     "gnss_dropout", "gnss_freeze",  "gnss_jump",   "gyro_drift",
-    "gyro_freeze",  "mru_dropout",  "wind_sensor_dropout", NULL};
+    "gyro_freeze",  "mru_dropout",  "wind_sensor_dropout",
+    /* appended to FaultKind later */
+    "gnss_drift",   "gyro_dropout", "gyro_jump",   "mru_freeze",
+    "mru_drift",    "mru_jump",     "wind_sensor_freeze", "wind_sensor_drift",
+    "wind_sensor_jump", NULL};
+
+const char *instructor_fault_name(uint32_t kind)
+{
+  for (uint32_t k = 0; instructor_fault_names[k] != NULL; k++)
+    if (k == kind)
+      return instructor_fault_names[k];
+  return "?";
+}
+
+bool instructor_fault_in_degrees(uint32_t kind)
+{
+  /* the angular drifts and jumps: typed in deg or deg/s, radians on the wire */
+  static const char *const angular[] = {"gyro_drift", "gyro_jump", "mru_drift", "mru_jump",
+                                        "wind_sensor_drift", "wind_sensor_jump"};
+  const char *name = instructor_fault_name(kind);
+  for (size_t i = 0; i < sizeof angular / sizeof angular[0]; i++)
+    if (strcmp(name, angular[i]) == 0)
+      return true;
+  return false;
+}
 
 
 /* "12.5" m/s, or "25kn" knots. */
@@ -151,7 +178,7 @@ static int fault(int argc, char **argv, instructor_verb *v, char *error, size_t 
   v->fault_value = 0.0;
   if (argc > 4 && !shipsim_text_number(argv[4], -1e6, 1e6, &v->fault_value))
     return shipsim_text_error(error, size, "%s: VALUE: expected a number, got '%s'", "fault", argv[4]);
-  if (v->fault_kind == 7) /* gyro_drift: given in deg/s, radians on the wire */
+  if (instructor_fault_in_degrees(v->fault_kind))
     v->fault_value *= SHIPSIM_DEG;
   v->action = inject ? INSTRUCTOR_SIM_INJECT_FAULT : INSTRUCTOR_SIM_CLEAR_FAULT;
   return 0;

@@ -9,6 +9,7 @@
 #include "client_dds.h"
 #include "client_session.h"
 #include "instructor.h"
+#include "shipsim/scalar_math.h"
 #include "shipsim/topics.h"
 
 #define MAX_VESSELS 16
@@ -185,9 +186,13 @@ static void print_view(const view *v)
   printf("  faults:%s\n", s->faults._length == 0 ? " none" : "");
   for (uint32_t i = 0; i < s->faults._length; i++) {
     const shipsim_FaultSetting *f = &s->faults._buffer[i];
-    unsigned kind = (unsigned)f->kind;
-    printf("    %s on %u of %s (value %g)\n", kind < 11 ? instructor_fault_names[kind] : "?",
-           f->target, f->vessel_id, f->value);
+    const uint32_t kind = (uint32_t)f->kind;
+    if (instructor_fault_in_degrees(kind))
+      printf("    %s on %u of %s (value %g deg)\n", instructor_fault_name(kind), f->target,
+             f->vessel_id, f->value / SHIPSIM_DEG);
+    else
+      printf("    %s on %u of %s (value %g)\n", instructor_fault_name(kind), f->target,
+             f->vessel_id, f->value);
   }
   printf("\n");
   print_stations(v, false);

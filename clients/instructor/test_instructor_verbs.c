@@ -51,6 +51,34 @@ static void test_verbs(void **state)
   assert_true(v.fault_value == 0.3);
   assert_int_equal(parse(&v, error, "fault", "inject", "gyro_drift", "1", "0.01"), 0);
   assert_true(fabs(v.fault_value - 0.01 * SHIPSIM_DEG) < 1e-15);
+  /* the kinds appended to FaultKind later: their IDL values, angles typed in degrees */
+  assert_int_equal(parse(&v, error, "fault", "inject", "gnss_drift", "0", "0.5"), 0);
+  assert_int_equal(v.fault_kind, 11);
+  assert_true(v.fault_value == 0.5);
+  assert_int_equal(parse(&v, error, "fault", "inject", "gyro-dropout", "0", NULL), 0);
+  assert_int_equal(v.fault_kind, 12);
+  assert_int_equal(parse(&v, error, "fault", "inject", "gyro_jump", "0", "10"), 0);
+  assert_int_equal(v.fault_kind, 13);
+  assert_true(fabs(v.fault_value - 10 * SHIPSIM_DEG) < 1e-15);
+  assert_int_equal(parse(&v, error, "fault", "inject", "mru_freeze", "0", NULL), 0);
+  assert_int_equal(v.fault_kind, 14);
+  assert_int_equal(parse(&v, error, "fault", "inject", "mru_drift", "0", "0.1"), 0);
+  assert_int_equal(v.fault_kind, 15);
+  assert_true(fabs(v.fault_value - 0.1 * SHIPSIM_DEG) < 1e-15);
+  assert_int_equal(parse(&v, error, "fault", "inject", "mru_jump", "0", "2"), 0);
+  assert_int_equal(v.fault_kind, 16);
+  assert_true(fabs(v.fault_value - 2 * SHIPSIM_DEG) < 1e-15);
+  assert_int_equal(parse(&v, error, "fault", "inject", "wind_sensor_freeze", "0", NULL), 0);
+  assert_int_equal(v.fault_kind, 17);
+  assert_int_equal(parse(&v, error, "fault", "inject", "wind_sensor_drift", "0", "1"), 0);
+  assert_int_equal(v.fault_kind, 18);
+  assert_true(fabs(v.fault_value - 1 * SHIPSIM_DEG) < 1e-15);
+  assert_int_equal(parse(&v, error, "fault", "inject", "wind_sensor_jump", "0", "-20"), 0);
+  assert_int_equal(v.fault_kind, 19);
+  assert_true(fabs(v.fault_value + 20 * SHIPSIM_DEG) < 1e-15);
+  assert_string_equal(instructor_fault_name(19), "wind_sensor_jump");
+  assert_string_equal(instructor_fault_name(20), "?");
+  assert_false(instructor_fault_in_degrees(6)); /* gnss_jump: metres */
   assert_int_equal(parse(&v, error, "fault", "clear", "engine_trip", "0", NULL), 0);
   assert_int_equal(v.action, INSTRUCTOR_SIM_CLEAR_FAULT);
   assert_int_equal(parse(&v, error, "grant", "steering", "helm-2", NULL, NULL), 0);
