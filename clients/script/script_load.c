@@ -233,6 +233,10 @@ static const cyaml_strval_t fault_words[] = {
     {"thruster_failure", 3}, {"gnss_dropout", 4},  {"gnss_freeze", 5},
     {"gnss_jump", 6},        {"gyro_drift", 7},    {"gyro_freeze", 8},
     {"mru_dropout", 9},      {"wind_sensor_dropout", 10},
+    /* appended to FaultKind later */
+    {"gnss_drift", 11},      {"gyro_dropout", 12}, {"gyro_jump", 13},
+    {"mru_freeze", 14},      {"mru_drift", 15},    {"mru_jump", 16},
+    {"wind_sensor_freeze", 17}, {"wind_sensor_drift", 18}, {"wind_sensor_jump", 19},
 };
 
 static const cyaml_schema_field_t wind_fields[] = {
