@@ -131,10 +131,29 @@ static void describe(const shipsim_session *s, unsigned vessel, const shipsim_fa
              f->vessel_id);
     return;
   default:
-    snprintf(text, size, "%s on sensor %u of %s (value %g)",
-             shipsim_fault_kind_name(f->kind), f->target, f->vessel_id, f->value);
-    return;
+    break;
   }
+  /* sensor faults: the value in the units a person reads (it travels in SI: m, m/s, rad,
+   * rad/s) */
+  double shown = f->value;
+  const char *unit = NULL;
+  switch (f->kind) {
+  case SHIPSIM_FAULT_GNSS_JUMP: unit = "m"; break;
+  case SHIPSIM_FAULT_GNSS_DRIFT: unit = "m/s"; break;
+  case SHIPSIM_FAULT_GYRO_JUMP:
+  case SHIPSIM_FAULT_MRU_JUMP:
+  case SHIPSIM_FAULT_WIND_SENSOR_JUMP: shown = f->value / SHIPSIM_DEG; unit = "deg"; break;
+  case SHIPSIM_FAULT_GYRO_DRIFT:
+  case SHIPSIM_FAULT_MRU_DRIFT:
+  case SHIPSIM_FAULT_WIND_SENSOR_DRIFT: shown = f->value / SHIPSIM_DEG; unit = "deg/s"; break;
+  default: break;
+  }
+  if (unit != NULL)
+    snprintf(text, size, "%s on sensor %u of %s (%g %s)", shipsim_fault_kind_name(f->kind),
+             f->target, f->vessel_id, shown, unit);
+  else
+    snprintf(text, size, "%s on sensor %u of %s", shipsim_fault_kind_name(f->kind), f->target,
+             f->vessel_id);
 }
 
 int shipsim_session_inject_fault(shipsim_session *s, const shipsim_fault_order *o, char *text,
