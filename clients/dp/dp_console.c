@@ -13,7 +13,9 @@
  *   that has drifted accepts a good fix again);
  *   a gyro reading is refused when its quality is INVALID or DEGRADED, or when the same
  *   heading and rate of turn repeat exactly freeze_count times (frozen; not at a rate of
- *   exactly 0, which a gyro configured without noise gives for real at rest);
+ *   exactly 0, which a gyro configured without noise gives for real at rest), or when it
+ *   lies farther than gyro_gate + 0.5 deg/s x (time since the last accepted one) from the
+ *   observer's heading (a jump);
  *   a reading counts for gnss_hold / gyro_hold seconds (zero-order hold between fixes);
  *   after that its channel dead-reckons, after sensor_timeout without an accepted reading
  *   (none came, or all were refused) it is alarmed as lost; when
@@ -38,6 +40,7 @@
 #include "shipsim/vector3.h"
 
 #define GATE_GROWTH 0.1     /* m per s since the last accepted fix */
+#define GYRO_GATE_GROWTH (0.5 * SHIPSIM_DEG)   /* rad per s since the last accepted heading */
 
 void shipsim_dp_settings_default(shipsim_dp_settings *s)
 {
@@ -50,6 +53,7 @@ void shipsim_dp_settings_default(shipsim_dp_settings *s)
   s->sensor_timeout = 3.0;
   s->saturation_time = 5.0;
   s->gnss_gate = 10.0;
+  s->gyro_gate = 5.0 * SHIPSIM_DEG;
   s->freeze_count = 4;
   s->joystick_ramp = 5.0;
   s->wind_filter_time = 2.0;
@@ -166,6 +170,17 @@ void shipsim_dp_console_gyro(shipsim_dp_console *c, double time, shipsim_sensor_
   /* refused readings do not count: the heading dead-reckons after gyro_hold and gyro_lost
    * rises sensor_timeout after the last accepted one */
   c->gyro_rejected = !usable(q) || c->gyro_same + 1 >= c->settings.freeze_count;
+  /* a jump, as for the GNSS: a heading farther from the estimate (low-frequency plus wave
+   * yaw) than gyro_gate + 0.5 deg/s x (time since the last accepted one) is refused. A
+   * single gyro cannot tell a jump from a real turn that fast, so after sensor_timeout it
+   * is alarmed as lost and, once the gate has widened to it, taken (gyro_lost tells the
+   * operator to check it against the magnetic compass) */
+  if (!c->gyro_rejected && c->observer.initialised) {
+    const double predicted = c->observer.eta[2] + c->observer.xi[5];
+    const double gate = c->settings.gyro_gate + GYRO_GATE_GROWTH * (time - c->gyro_time);
+    if (fabs(shipsim_wrap_pi(heading - predicted)) > gate)
+      c->gyro_rejected = true;
+  }
   if (c->gyro_rejected)
     return;
   c->heading = heading;

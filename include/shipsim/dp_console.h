@@ -70,6 +70,9 @@ typedef struct shipsim_dp_settings {
   double gnss_gate;                          /* m: a fix this far off the estimate is
                                                 rejected (10 m + 0.1 m per s since the
                                                 last accepted one) */
+  double gyro_gate;                          /* rad: a heading this far off the estimate
+                                                is rejected (5 deg + 0.5 deg per s since
+                                                the last accepted one) */
   unsigned freeze_count;                     /* identical fixes (GNSS) or heading and
                                                 rate readings (gyro) in a row = frozen (4) */
   double joystick_ramp;                      /* s (5) */

@@ -515,6 +515,51 @@ static void test_console_out_of_command(void **state)
   assert_true(fabs(c.reference.target[0]) < 1e-9);
 }
 
+/* A gyro that jumps 10 deg: refused (gyro_rejected), alarmed as lost after 3 s while the
+ * heading dead-reckons, taken once the gate has widened to it (5 + 0.5 deg/s: 10 s); a
+ * small real change is taken at once. */
+static void test_console_gyro_jump(void **state)
+{
+  (void)state;
+  shipsim_dp_console c;
+  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  double t = 0.0;
+  for (; t < 30.0; t += 0.1) {
+    feed(&c, t, 0.0, 0.0, 1e-6 * t);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    if (t < 0.05)
+      shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
+  }
+  assert_false(c.gyro_rejected);
+  const double jumped = 10.0 * SHIPSIM_DEG;
+  const double start = t;
+  bool lost_seen = false, taken = false;
+  double taken_after = -1.0;
+  for (; t < start + 20.0; t += 0.1) {
+    const double psi = jumped + 1e-6 * t;
+    feed(&c, t, 0.0, 0.0, psi);
+    shipsim_dp_console_step(&c, t, 0.1, &o);
+    if (t - start < 2.9) {
+      assert_true(c.gyro_rejected);
+      assert_false(c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST]);
+      assert_true(fabs(c.observer.eta[2]) < 1.0 * SHIPSIM_DEG);   /* dead reckoning */
+    }
+    lost_seen |= c.alarm_active[SHIPSIM_DP_ALARM_GYRO_LOST];
+    if (!taken && !c.gyro_rejected) {
+      taken = true;
+      taken_after = t - start;
+    }
+  }
+  assert_true(lost_seen);
+  assert_true(taken && taken_after > 8.0 && taken_after < 12.0);
+  /* a 1 deg change is inside the gate: taken at once */
+  const double psi = c.observer.eta[2] + 1.0 * SHIPSIM_DEG;
+  feed(&c, t, 0.0, 0.0, psi);
+  assert_false(c.gyro_rejected);
+}
+
 static void test_protocol(void **state)
 {
   (void)state;
@@ -560,6 +605,7 @@ int main(void)
       cmocka_unit_test(test_console_saturation_off_delay),
       cmocka_unit_test(test_console_turning_is_not_saturation),
       cmocka_unit_test(test_console_out_of_command),
+      cmocka_unit_test(test_console_gyro_jump),
       cmocka_unit_test(test_protocol),
   };
   return cmocka_run_group_tests(tests, load, unload);
