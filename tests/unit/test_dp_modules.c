@@ -171,6 +171,18 @@ static void feed(shipsim_dp_console *c, double t, double n, double e, double psi
   feed_turning(c, t, n, e, psi, 0.0);
 }
 
+/* A console on the OSV, fed the origin heading north at t = 0, then put in auto-position;
+ * returns what set_mode returned. */
+static int start_auto_position(shipsim_dp_console *c)
+{
+  shipsim_dp_console_init(c, &model, NULL, NULL, NULL, NULL);
+  shipsim_dp_orders o;
+  char why[160];
+  feed(c, 0.0, 0.0, 0.0, 0.0);
+  shipsim_dp_console_step(c, 0.0, 0.1, &o);
+  return shipsim_dp_console_set_mode(c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
+}
+
 static void test_console_arming_and_gnss_tests(void **state)
 {
   (void)state;
@@ -311,12 +323,8 @@ static void test_console_alarms(void **state)
 {
   (void)state;
   shipsim_dp_console c;
-  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  start_auto_position(&c);
   shipsim_dp_orders o;
-  char why[160];
-  feed(&c, 0.0, 0.0, 0.0, 0.0);
-  shipsim_dp_console_step(&c, 0.0, 0.1, &o);
-  shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
   /* the estimate is pushed 4 m off (warning, not alarm), then 6 m (alarm) */
   c.observer.eta[0] = 4.0;
   shipsim_dp_console_step(&c, 0.1, 0.0, &o);
@@ -354,12 +362,8 @@ static void test_console_saturation_off_delay(void **state)
 {
   (void)state;
   shipsim_dp_console c;
-  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  start_auto_position(&c);
   shipsim_dp_orders o;
-  char why[160];
-  feed(&c, 0.0, 0.0, 0.0, 0.0);
-  shipsim_dp_console_step(&c, 0.0, 0.1, &o);
-  shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why);
   for (unsigned j = 0; j < model.thruster_count; j++)
     shipsim_dp_console_set_thruster(&c, j, false);
   double t = 0.0;
@@ -461,13 +465,8 @@ static void test_console_out_of_command(void **state)
 {
   (void)state;
   shipsim_dp_console c;
-  shipsim_dp_console_init(&c, &model, NULL, NULL, NULL, NULL);
+  assert_int_equal(start_auto_position(&c), SHIPSIM_OK);
   shipsim_dp_orders o;
-  char why[160];
-  feed(&c, 0.0, 0.0, 0.0, 0.0);
-  shipsim_dp_console_step(&c, 0.0, 0.1, &o);
-  assert_int_equal(shipsim_dp_console_set_mode(&c, SHIPSIM_DP_AUTO_POSITION, why, sizeof why),
-                   SHIPSIM_OK);
   double t = 0.1;
   for (; t < 5.0; t += 0.1) {
     feed(&c, t, 0.0, 0.0, 0.0);
