@@ -245,39 +245,6 @@ void shipsim_dp_console_server(shipsim_dp_console *c, bool silent)
   c->server_silent = silent;
 }
 
-static void applied_tau(const shipsim_dp_console *c, double tau[3]);
-static void active_dofs(shipsim_dp_mode mode, bool active[3]);
-
-void shipsim_dp_console_command(shipsim_dp_console *c, bool in_command)
-{
-  const bool regained = in_command && !c->in_command;
-  c->in_command = in_command;
-  if (!regained || !c->observer.initialised)
-    return;
-  bool active[3];
-  active_dofs(c->mode, active);
-  if (!active[0] && !active[2])
-    return;
-  /* as on reacquiring a sensor: the reference restarts at the vessel, moving as it moves,
-   * and travels back to the target; the integral takes up the thrust in force */
-  const double *eta = c->observer.eta, *nu = c->observer.nu;
-  const double moving[3] = {cos(eta[2]) * nu[0] - sin(eta[2]) * nu[1],
-                            sin(eta[2]) * nu[0] + cos(eta[2]) * nu[1], nu[2]};
-  for (int i = 0; i < 3; i++) {
-    if (!active[i])
-      continue;
-    c->reference.position[i] = eta[i];
-    c->reference.velocity[i] = moving[i];
-    c->reference.acceleration[i] = 0.0;
-  }
-  double in_force[3];
-  applied_tau(c, in_force);
-  shipsim_dp_controller_preset(&c->controller, eta, nu, &c->reference, c->wind_load, active,
-                               in_force);
-  memcpy(c->tau, in_force, sizeof c->tau);
-  if (c->mode == SHIPSIM_DP_AUTO_POSITION)
-    c->mode = SHIPSIM_DP_MOVE;
-}
 
 void shipsim_dp_console_set_thruster(shipsim_dp_console *c, unsigned i, bool in_use)
 {
@@ -407,6 +374,37 @@ static void applied_tau(const shipsim_dp_console *c, double tau[3])
     tau[1] += thrust * sin(a);
     tau[2] += thrust * (t->x * sin(a) - t->y * cos(a));
   }
+}
+
+void shipsim_dp_console_command(shipsim_dp_console *c, bool in_command)
+{
+  const bool regained = in_command && !c->in_command;
+  c->in_command = in_command;
+  if (!regained || !c->observer.initialised)
+    return;
+  bool active[3];
+  active_dofs(c->mode, active);
+  if (!active[0] && !active[2])
+    return;
+  /* as on reacquiring a sensor: the reference restarts at the vessel, moving as it moves,
+   * and travels back to the target; the integral takes up the thrust in force */
+  const double *eta = c->observer.eta, *nu = c->observer.nu;
+  const double moving[3] = {cos(eta[2]) * nu[0] - sin(eta[2]) * nu[1],
+                            sin(eta[2]) * nu[0] + cos(eta[2]) * nu[1], nu[2]};
+  for (int i = 0; i < 3; i++) {
+    if (!active[i])
+      continue;
+    c->reference.position[i] = eta[i];
+    c->reference.velocity[i] = moving[i];
+    c->reference.acceleration[i] = 0.0;
+  }
+  double in_force[3];
+  applied_tau(c, in_force);
+  shipsim_dp_controller_preset(&c->controller, eta, nu, &c->reference, c->wind_load, active,
+                               in_force);
+  memcpy(c->tau, in_force, sizeof c->tau);
+  if (c->mode == SHIPSIM_DP_AUTO_POSITION)
+    c->mode = SHIPSIM_DP_MOVE;
 }
 
 static void update_wind(shipsim_dp_console *c, double dt)
